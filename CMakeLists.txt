@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled as well as CXX: Debian's VTK config needs MPI::MPI_C.
+project(JointWear VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Clearance spherical joint dynamics and wear workbench")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(JW_BUILD_TESTS "Build the tests" ON)
+option(JW_BUILD_GUI "Build the Qt/VTK workbench" ON)
+option(JW_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(JW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/jw/version.h @ONLY)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql Test)
+if(JW_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts OpenGL OpenGLWidgets Svg)
+  find_package(MPI COMPONENTS C)
+  # Explicit components only: Debian's VTK GUISupportQt module is built on Qt 5.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2
+    InteractionStyle FiltersSources FiltersCore FiltersGeneral RenderingAnnotation
+    RenderingFreeType IOImage)
+endif()
+
+set(CMAKE_AUTOMOC OFF)
+add_subdirectory(core)
+add_subdirectory(db)
+if(JW_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(JW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+# Two executables: the workbench (GUI) and the headless command-line tool.
+file(GLOB JW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(jointwear-cli ${JW_CLI_SOURCES})
+target_link_libraries(jointwear-cli PRIVATE jw_db jw_core)
+
+if(JW_BUILD_GUI)
+  add_executable(jointwear gui_main.cpp)
+  target_link_libraries(jointwear PRIVATE jw_ui)
+  vtk_module_autoinit(TARGETS jointwear MODULES ${VTK_LIBRARIES})
+endif()

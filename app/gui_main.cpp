@@ -1,0 +1,2 @@
+// Placeholder until the workbench shell lands.
+int main() { return 0; }

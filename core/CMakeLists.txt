@@ -1,0 +1,7 @@
+# The engine: physics, study files, measured-data parsing and signal processing.
+# No Qt here, ever: only the standard library, Eigen and numerical libraries.
+file(GLOB_RECURSE JW_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(jw_core STATIC ${JW_CORE_SOURCES})
+target_include_directories(jw_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(jw_core PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(jw_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

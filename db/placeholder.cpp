@@ -1,0 +1,1 @@
+namespace jw::db { int placeholderToBeReplaced() { return 0; } }

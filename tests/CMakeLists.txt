@@ -1,0 +1,42 @@
+# One QTest executable per test_*.cpp file; folders mirror the code they test.
+# GUI tests share an Xvfb display started by a CTest fixture, so a plain `ctest`
+# works on a machine without a display.
+set(JW_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(JW_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
+set(JW_XVFB_DISPLAY ":87" CACHE STRING "X display the GUI tests' Xvfb fixture uses")
+
+add_test(NAME xvfb_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh start ${JW_XVFB_DISPLAY})
+add_test(NAME xvfb_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh stop ${JW_XVFB_DISPLAY})
+set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
+set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
+
+# jw_add_tests(<folder> <libs...>): every <folder>/test_*.cpp becomes a test named <folder>_<file>.
+function(jw_add_tests folder)
+  set(libs ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  foreach(src ${sources})
+    get_filename_component(stem ${src} NAME_WE)
+    set(name ${folder}_${stem})
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${libs} Qt6::Test)
+    target_compile_definitions(${name} PRIVATE
+      JW_TEST_DATA_DIR="${JW_TEST_DATA_DIR}"
+      JW_SHARED_DIR="${JW_SHARED_DIR}"
+      JW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      JW_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900)
+    if(folder STREQUAL "ui" OR stem MATCHES "_gui$")
+      set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED xvfb
+        ENVIRONMENT "DISPLAY=${JW_XVFB_DISPLAY};QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+    endif()
+  endforeach()
+endfunction()
+
+jw_add_tests(core jw_core)
+jw_add_tests(db jw_db)
+if(JW_BUILD_GUI)
+  jw_add_tests(ui jw_ui)
+endif()
+jw_add_tests(app jw_db)

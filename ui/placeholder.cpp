@@ -1,0 +1,1 @@
+namespace jw::ui { int placeholderToBeReplaced() { return 0; } }
