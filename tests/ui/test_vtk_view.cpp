@@ -1,0 +1,82 @@
+// The VTK view renders inside a Qt 6 QOpenGLWidget: a coloured, opaque image that a
+// mouse drag rotates.
+#include <QDir>
+#include <QSurfaceFormat>
+#include <QtTest>
+#include <QApplication>
+#include <vtkCamera.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <cmath>
+
+#include "image_checks.h"
+#include "ui/gl_format.h"
+#include "ui/shell_surface.h"
+#include "ui/vtk_view.h"
+
+class TestVtkView : public QObject {
+  Q_OBJECT
+ private slots:
+  void rendersColouredOpaqueShell();
+  void mouseDragRotatesCamera();
+
+ private:
+  static QImage renderShown(jw::ui::VtkView& view) {
+    view.show();
+    if (!QTest::qWaitForWindowExposed(&view)) return {};
+    QTest::qWait(200);
+    return view.grabFramebuffer();
+  }
+};
+
+void TestVtkView::rendersColouredOpaqueShell() {
+  jw::ui::VtkView view;
+  view.resize(600, 480);
+  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  const QImage img = renderShown(view);
+  QVERIFY(!img.isNull());
+  QDir().mkpath("screenshots");
+  img.save("screenshots/vtk_view.png");
+  const auto s = jw::test::imageStats(img);
+  QVERIFY2(s.opaqueFraction > 0.999, qPrintable(QString("opaque fraction %1").arg(s.opaqueFraction)));
+  QVERIFY2(s.distinctColours > 200, qPrintable(QString("%1 distinct colours").arg(s.distinctColours)));
+  QVERIFY2(s.nonBackgroundFraction > 0.10, qPrintable(QString("non-bg %1").arg(s.nonBackgroundFraction)));
+}
+
+void TestVtkView::mouseDragRotatesCamera() {
+  jw::ui::VtkView view;
+  view.resize(600, 480);
+  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  const QImage before = renderShown(view);
+  QVERIFY(!before.isNull());
+  double pos0[3];
+  view.renderer()->GetActiveCamera()->GetPosition(pos0);
+
+  const QPoint start(300, 240);
+  QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, start);
+  for (int i = 1; i <= 10; ++i) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(start + QPoint(12 * i, 4 * i)), view.mapToGlobal(QPointF(start + QPoint(12 * i, 4 * i))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&view, &move);
+  }
+  QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, start + QPoint(120, 40));
+  QTest::qWait(100);
+  const QImage after = view.grabFramebuffer();
+  after.save("screenshots/vtk_view_rotated.png");
+
+  double pos1[3];
+  view.renderer()->GetActiveCamera()->GetPosition(pos1);
+  const double moved = std::hypot(pos1[0] - pos0[0], pos1[1] - pos0[1], pos1[2] - pos0[2]);
+  QVERIFY2(moved > 1e-3, "camera did not move");
+  const double changed = jw::test::changedFraction(before, after);
+  QVERIFY2(changed > 0.02, qPrintable(QString("only %1 of pixels changed").arg(changed)));
+}
+
+int main(int argc, char** argv) {
+  jw::ui::setDefaultSurfaceFormat();  // before QApplication, as the app does
+  QApplication app(argc, argv);
+  TestVtkView t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_vtk_view.moc"

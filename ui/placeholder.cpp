@@ -1,1 +1,0 @@
-namespace jw::ui { int placeholderToBeReplaced() { return 0; } }
