@@ -1,1 +1,0 @@
-namespace jw::db { int placeholderToBeReplaced() { return 0; } }
