@@ -1,0 +1,59 @@
+#include "core/signal/accel_statistics.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace jw::signal {
+
+CurveStatistics computeCurveStatistics(const std::vector<double>& a, const std::vector<double>* ideal) {
+  CurveStatistics s;
+  if (a.empty()) return s;
+  if (ideal && ideal->size() != a.size()) throw std::invalid_argument("statistics: ideal curve on a different grid");
+  const double n = static_cast<double>(a.size());
+  s.max_mps2 = *std::max_element(a.begin(), a.end());
+  s.min_mps2 = *std::min_element(a.begin(), a.end());
+  double sum_abs = 0.0, sum_sq = 0.0, sum_dev = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    sum_abs += std::abs(a[k]);
+    sum_sq += a[k] * a[k];
+    if (ideal) sum_dev += (a[k] - (*ideal)[k]) * (a[k] - (*ideal)[k]);
+  }
+  s.mean_abs_mps2 = sum_abs / n;
+  s.rms_mps2 = std::sqrt(sum_sq / n);
+  if (ideal) s.msd_from_ideal_m2ps4 = sum_dev / n;
+  return s;
+}
+
+double percentChange(double from, double to) { return from == 0.0 ? NAN : 100.0 * (to - from) / std::abs(from); }
+
+CurveStatistics percentChange(const CurveStatistics& f, const CurveStatistics& t) {
+  return {percentChange(f.max_mps2, t.max_mps2), percentChange(f.min_mps2, t.min_mps2),
+          percentChange(f.mean_abs_mps2, t.mean_abs_mps2), percentChange(f.rms_mps2, t.rms_mps2),
+          percentChange(f.msd_from_ideal_m2ps4, t.msd_from_ideal_m2ps4)};
+}
+
+std::string formatStatisticsTable(const std::vector<StatisticsRow>& rows,
+                                  const std::vector<std::pair<std::size_t, std::size_t>>& changes) {
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-8s %-18s %12s %12s %12s %12s %14s\n", "scheme", "source", "max[m/s^2]",
+                "min[m/s^2]", "mean|a|", "rms[m/s^2]", "msd[m2/s4]");
+  out += buf;
+  for (const auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "%-8s %-18s %12.5g %12.5g %12.5g %12.5g %14.5g\n", r.scheme.c_str(),
+                  r.source.c_str(), r.stats.max_mps2, r.stats.min_mps2, r.stats.mean_abs_mps2, r.stats.rms_mps2,
+                  r.stats.msd_from_ideal_m2ps4);
+    out += buf;
+  }
+  for (const auto& [from, to] : changes) {
+    const auto c = percentChange(rows.at(from).stats, rows.at(to).stats);
+    const std::string label = rows[from].scheme + "->" + rows[to].scheme;
+    std::snprintf(buf, sizeof buf, "%-8s %-18s %11.2f%% %11.2f%% %11.2f%% %11.2f%% %13.2f%%\n", label.c_str(),
+                  "change", c.max_mps2, c.min_mps2, c.mean_abs_mps2, c.rms_mps2, c.msd_from_ideal_m2ps4);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace jw::signal
