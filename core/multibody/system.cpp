@@ -1,0 +1,615 @@
+#include "core/multibody/system.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/contact/ambrosio_friction.h"
+
+namespace jw::mb {
+
+using math::skew;
+
+namespace {
+
+Vec3 toBody(const Body* b, const Vec3& v_W) { return b ? Vec3(b->R_WB.transpose() * v_W) : v_W; }
+Vec3 pointToBody(const Body* b, const Vec3& p_W) { return b ? Vec3(b->R_WB.transpose() * (p_W - b->p_WBo_W)) : p_W; }
+
+double wrapPi(double a) {
+  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
+  if (a < 0) a += 2.0 * std::numbers::pi;
+  return a - std::numbers::pi;
+}
+
+}  // namespace
+
+int Model::bodyIndex(const std::string& name) const {
+  if (name == "ground") return kGround;
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return static_cast<int>(i);
+  return -2;
+}
+
+System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.bodies.size())) {
+  if (nb_ == 0) throw std::invalid_argument("the model has no bodies");
+  for (const Body& b : model_.bodies) {
+    if (!(b.mass_kg > 0.0)) throw std::invalid_argument("body '" + b.name + "': mass must be positive");
+    Eigen::SelfAdjointEigenSolver<Mat3> es(b.inertia_B_kgm2);
+    if (!(es.eigenvalues().minCoeff() > 0.0))
+      throw std::invalid_argument("body '" + b.name + "': inertia tensor is not positive definite");
+    inertia_.push_back(b.inertia_B_kgm2);
+    inertiaInv_.push_back(b.inertia_B_kgm2.inverse());
+  }
+  auto bodyPtr = [&](int i) -> const Body* { return i >= 0 ? &model_.bodies[i] : nullptr; };
+  auto checkBody = [&](int i, const std::string& what) {
+    if (i < kGround || i >= nb_) throw std::invalid_argument(what + ": references a missing body");
+  };
+  auto addPoint = [&](int i, int j, const Vec3& p_W) {
+    Primitive pr;
+    pr.kind = Primitive::Kind::Point;
+    pr.body_i = i;
+    pr.body_j = j;
+    pr.s_i_B = pointToBody(bodyPtr(i), p_W);
+    pr.s_j_B = pointToBody(bodyPtr(j), p_W);
+    prims_.push_back(pr);
+  };
+  auto addDot1 = [&](int i, int j, const Vec3& a_W, const Vec3& b_W) {
+    Primitive pr;
+    pr.kind = Primitive::Kind::Dot1;
+    pr.body_i = i;
+    pr.body_j = j;
+    pr.a_i_B = toBody(bodyPtr(i), a_W.normalized());
+    pr.b_j_B = toBody(bodyPtr(j), b_W.normalized());
+    prims_.push_back(pr);
+  };
+  auto addDot2 = [&](int i, int j, const Vec3& a_W, const Vec3& p_W) {
+    Primitive pr;
+    pr.kind = Primitive::Kind::Dot2;
+    pr.body_i = i;
+    pr.body_j = j;
+    pr.a_i_B = toBody(bodyPtr(i), a_W.normalized());
+    pr.s_i_B = pointToBody(bodyPtr(i), p_W);
+    pr.s_j_B = pointToBody(bodyPtr(j), p_W);
+    prims_.push_back(pr);
+  };
+
+  for (const Joint& jt : model_.joints) {
+    checkBody(jt.body_i, "joint '" + jt.name + "'");
+    checkBody(jt.body_j, "joint '" + jt.name + "'");
+    if (jt.body_i == jt.body_j) throw std::invalid_argument("joint '" + jt.name + "' connects a body to itself");
+    const Vec3 a = jt.axis_W.normalized();
+    const Vec3 f = math::anyPerpendicular(a), g = a.cross(f);
+    switch (jt.type) {
+      case JointType::Spherical: addPoint(jt.body_i, jt.body_j, jt.p_joint_W); break;
+      case JointType::Revolute:
+        addPoint(jt.body_i, jt.body_j, jt.p_joint_W);
+        addDot1(jt.body_i, jt.body_j, a, f);
+        addDot1(jt.body_i, jt.body_j, a, g);
+        break;
+      case JointType::Universal: {
+        const Vec3 b = jt.axis_j_W.normalized();
+        if (std::abs(a.dot(b)) > 1e-9)
+          throw std::invalid_argument("universal joint '" + jt.name + "': its two axes must be perpendicular");
+        addPoint(jt.body_i, jt.body_j, jt.p_joint_W);
+        addDot1(jt.body_i, jt.body_j, a, b);
+        break;
+      }
+      case JointType::Prismatic:
+        addDot1(jt.body_i, jt.body_j, a, f);  // axis of i stays perpendicular to f and g of j: parallel axes
+        addDot1(jt.body_i, jt.body_j, a, g);
+        addDot1(jt.body_i, jt.body_j, f, g);  // no rotation about the axis
+        addDot2(jt.body_i, jt.body_j, f, jt.p_joint_W);  // the point of j stays on the axis line of i
+        addDot2(jt.body_i, jt.body_j, g, jt.p_joint_W);
+        break;
+      case JointType::Fixed: {
+        addPoint(jt.body_i, jt.body_j, jt.p_joint_W);
+        const Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), ez = Vec3::UnitZ();
+        addDot1(jt.body_i, jt.body_j, ex, ey);
+        addDot1(jt.body_i, jt.body_j, ey, ez);
+        addDot1(jt.body_i, jt.body_j, ez, ex);
+        break;
+      }
+    }
+  }
+  for (const ClearanceJoint& cj : model_.clearance_joints) {
+    checkBody(cj.ball_body, "clearance joint '" + cj.name + "'");
+    checkBody(cj.socket_body, "clearance joint '" + cj.name + "'");
+    if (cj.ideal) {
+      addPoint(cj.socket_body, cj.ball_body, cj.p_centre_W);
+      continue;
+    }
+    ClearanceRuntime cr{cj.ball_body,
+                        cj.socket_body,
+                        pointToBody(bodyPtr(cj.ball_body), cj.p_centre_W),
+                        pointToBody(bodyPtr(cj.socket_body), cj.p_centre_W),
+                        cj.contact,
+                        contact::NormalContactLaw(cj.contact),
+                        0.0,
+                        {}};
+    cr.impact_velocity_mps = cj.contact.impact_velocity_floor_mps;
+    clearances_.push_back(std::move(cr));
+  }
+  if (model_.driver) {
+    const Driver& d = *model_.driver;
+    if (d.joint < 0 || d.joint >= static_cast<int>(model_.joints.size()))
+      throw std::invalid_argument("the driver references a missing joint");
+    const Joint& jt = model_.joints[d.joint];
+    if (jt.type != JointType::Revolute)
+      throw std::invalid_argument("the driver's joint '" + jt.name + "' must be revolute");
+    Primitive pr;
+    pr.kind = Primitive::Kind::Driver;
+    pr.body_i = jt.body_i;
+    pr.body_j = jt.body_j;
+    const Vec3 a = jt.axis_W.normalized();
+    const Vec3 f = math::anyPerpendicular(a);
+    pr.a_i_B = toBody(bodyPtr(jt.body_i), a);
+    pr.f_i_B = toBody(bodyPtr(jt.body_i), f);
+    pr.g_j_B = toBody(bodyPtr(jt.body_j), f);
+    driverRow_ = 0;
+    for (const Primitive& p : prims_) driverRow_ += p.rows();
+    prims_.push_back(pr);
+  }
+  m_ = 0;
+  for (const Primitive& p : prims_) m_ += p.rows();
+  if (m_ >= 6 * nb_) throw std::invalid_argument("the joints leave the mechanism no degree of freedom");
+
+  kin_.resize(nb_);
+  C_.resize(m_, 6 * nb_);
+  Y_.resize(m_, 6 * nb_);
+  S_.resize(m_, m_);
+  gamma_.resize(m_);
+  Q_.resize(6 * nb_);
+  rhs_.resize(m_);
+  lambda_.resize(m_);
+  udot_.resize(6 * nb_);
+
+  // Redundant or conflicting joints make C M^-1 C^T singular: refuse them here, with names.
+  fillKinematics(assemblyState(), kin_);
+  assemble(assemblyState(), 0.0, kin_, C_, nullptr, nullptr, nullptr);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(C_);
+  lu.setThreshold(1e-10);
+  if (lu.rank() < m_)
+    throw std::invalid_argument("the joints are redundant: " + std::to_string(m_ - lu.rank()) +
+                                " constraint equation(s) repeat others (Jacobian rank " + std::to_string(lu.rank()) +
+                                " of " + std::to_string(m_) + ")");
+}
+
+State System::assemblyState() const {
+  State y(stateSize(), 0.0);
+  for (int b = 0; b < nb_; ++b) {
+    const Body& bd = model_.bodies[b];
+    const Eigen::Quaterniond q(bd.R_WB);
+    double* qv = &y[qOffset(b)];
+    qv[0] = bd.p_WBo_W.x();
+    qv[1] = bd.p_WBo_W.y();
+    qv[2] = bd.p_WBo_W.z();
+    qv[3] = q.w();
+    qv[4] = q.x();
+    qv[5] = q.y();
+    qv[6] = q.z();
+    double* uv = &y[uOffset(b)];
+    const Vec3 wB = bd.R_WB.transpose() * bd.w_WB_W;
+    for (int k = 0; k < 3; ++k) {
+      uv[k] = bd.v_WBo_W[k];
+      uv[3 + k] = wB[k];
+    }
+  }
+  if (model_.driver) y[phaseOffset()] = model_.driver->initial_angle_rad;
+  return y;
+}
+
+void System::fillKinematics(const State& y, std::vector<BodyKinematics>& k) const {
+  for (int b = 0; b < nb_; ++b) {
+    const double* q = &y[qOffset(b)];
+    const double* u = &y[uOffset(b)];
+    BodyKinematics& bk = k[b];
+    bk.r_W = Vec3(q[0], q[1], q[2]);
+    bk.R_WB = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    bk.v_W = Vec3(u[0], u[1], u[2]);
+    bk.w_B = Vec3(u[3], u[4], u[5]);
+    bk.w_W = bk.R_WB * bk.w_B;
+  }
+}
+
+BodyKinematics System::kinematics(const State& y, int b) const {
+  std::vector<BodyKinematics> k(nb_);
+  fillKinematics(y, k);
+  return k[b];
+}
+
+double System::driverSpeed_radps(double phase_rad, double t) const {
+  const Driver& d = *model_.driver;
+  switch (d.law) {
+    case Driver::Law::ConstantSpeed: return d.speed_radps;
+    case Driver::Law::SpeedHarmonicsOfAngle: {
+      double s = 1.0;
+      for (const auto& h : d.harmonics) s += h.relative_amplitude * std::sin(h.order * phase_rad + h.phase_rad);
+      return d.speed_radps * s;
+    }
+    case Driver::Law::SpeedTableOfTime: {
+      const auto& ts = d.table_time_s;
+      const auto& ws = d.table_speed_radps;
+      if (t <= ts.front()) return ws.front();
+      if (t >= ts.back()) return ws.back();
+      const size_t i = std::upper_bound(ts.begin(), ts.end(), t) - ts.begin();
+      const double f = (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
+      return ws[i - 1] + f * (ws[i] - ws[i - 1]);
+    }
+  }
+  return d.speed_radps;
+}
+
+double System::driverAcceleration_radps2(double phase_rad, double t) const {
+  const Driver& d = *model_.driver;
+  switch (d.law) {
+    case Driver::Law::ConstantSpeed: return 0.0;
+    case Driver::Law::SpeedHarmonicsOfAngle: {
+      double ds = 0.0;  // d(omega)/d(theta)
+      for (const auto& h : d.harmonics)
+        ds += h.relative_amplitude * h.order * std::cos(h.order * phase_rad + h.phase_rad);
+      return d.speed_radps * ds * driverSpeed_radps(phase_rad, t);
+    }
+    case Driver::Law::SpeedTableOfTime: {
+      const auto& ts = d.table_time_s;
+      const auto& ws = d.table_speed_radps;
+      if (t <= ts.front() || t >= ts.back()) return 0.0;
+      const size_t i = std::upper_bound(ts.begin(), ts.end(), t) - ts.begin();
+      return (ws[i] - ws[i - 1]) / (ts[i] - ts[i - 1]);
+    }
+  }
+  return 0.0;
+}
+
+void System::assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd& C,
+                      Eigen::VectorXd* gamma, Eigen::VectorXd* nu, Eigen::VectorXd* phi) const {
+  C.setZero();
+  if (gamma) gamma->setZero();
+  if (nu) nu->setZero();
+  static const BodyKinematics groundKin{};
+  auto K = [&](int b) -> const BodyKinematics& { return b >= 0 ? k[b] : groundKin; };
+  auto vecW = [&](int b, const Vec3& v_B) -> Vec3 { return b >= 0 ? Vec3(k[b].R_WB * v_B) : v_B; };
+  auto pointW = [&](int b, const Vec3& s_B) -> Vec3 { return b >= 0 ? Vec3(k[b].r_W + k[b].R_WB * s_B) : s_B; };
+  auto pointVel = [&](int b, const Vec3& s_B) -> Vec3 {
+    return b >= 0 ? Vec3(k[b].v_W + k[b].w_W.cross(k[b].R_WB * s_B)) : Vec3::Zero();
+  };
+  // Jacobian of a body-fixed vector's rate with respect to omega_B: d(R v_B)/dt = -R skew(v_B) omega_B.
+  auto rotJ = [&](int b, const Vec3& v_B) -> Mat3 { return -(k[b].R_WB * skew(v_B)); };
+
+  int row = 0;
+  for (const Primitive& p : prims_) {
+    const int i = p.body_i, j = p.body_j;
+    const BodyKinematics &ki = K(i), &kj = K(j);
+    switch (p.kind) {
+      case Primitive::Kind::Point: {
+        const Vec3 siW = vecW(i, p.s_i_B), sjW = vecW(j, p.s_j_B);
+        if (j >= 0) {
+          C.block<3, 3>(row, 6 * j).setIdentity();
+          C.block<3, 3>(row, 6 * j + 3) = rotJ(j, p.s_j_B);
+        }
+        if (i >= 0) {
+          C.block<3, 3>(row, 6 * i) = -Mat3::Identity();
+          C.block<3, 3>(row, 6 * i + 3) = -rotJ(i, p.s_i_B);
+        }
+        if (gamma)
+          gamma->segment<3>(row) = -kj.w_W.cross(kj.w_W.cross(sjW)) + ki.w_W.cross(ki.w_W.cross(siW));
+        if (phi) phi->segment<3>(row) = pointW(j, p.s_j_B) - pointW(i, p.s_i_B);
+        break;
+      }
+      case Primitive::Kind::Dot1: {
+        const Vec3 aW = vecW(i, p.a_i_B), bW = vecW(j, p.b_j_B);
+        if (i >= 0) C.block<1, 3>(row, 6 * i + 3) = bW.transpose() * rotJ(i, p.a_i_B);
+        if (j >= 0) C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * rotJ(j, p.b_j_B);
+        const Vec3 adot = ki.w_W.cross(aW), bdot = kj.w_W.cross(bW);
+        if (gamma)
+          (*gamma)(row) = -(bW.dot(ki.w_W.cross(adot)) + aW.dot(kj.w_W.cross(bdot)) + 2.0 * adot.dot(bdot));
+        if (phi) (*phi)(row) = aW.dot(bW);
+        break;
+      }
+      case Primitive::Kind::Dot2: {
+        const Vec3 aW = vecW(i, p.a_i_B);
+        const Vec3 siW = vecW(i, p.s_i_B), sjW = vecW(j, p.s_j_B);
+        const Vec3 d = pointW(j, p.s_j_B) - pointW(i, p.s_i_B);
+        const Vec3 ddot = pointVel(j, p.s_j_B) - pointVel(i, p.s_i_B);
+        if (i >= 0) {
+          C.block<1, 3>(row, 6 * i) = -aW.transpose();
+          C.block<1, 3>(row, 6 * i + 3) = d.transpose() * rotJ(i, p.a_i_B) - aW.transpose() * rotJ(i, p.s_i_B);
+        }
+        if (j >= 0) {
+          C.block<1, 3>(row, 6 * j) = aW.transpose();
+          C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * rotJ(j, p.s_j_B);
+        }
+        const Vec3 adot = ki.w_W.cross(aW);
+        if (gamma)
+          (*gamma)(row) = -(d.dot(ki.w_W.cross(adot)) + 2.0 * adot.dot(ddot) +
+                            aW.dot(kj.w_W.cross(kj.w_W.cross(sjW)) - ki.w_W.cross(ki.w_W.cross(siW))));
+        if (phi) (*phi)(row) = aW.dot(d);
+        break;
+      }
+      case Primitive::Kind::Driver: {
+        const Vec3 aW = vecW(i, p.a_i_B);
+        if (j >= 0) C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * kj.R_WB;
+        if (i >= 0) C.block<1, 3>(row, 6 * i + 3) = -aW.transpose() * ki.R_WB;
+        const double phase = y[phaseOffset()];
+        if (gamma)
+          (*gamma)(row) = driverAcceleration_radps2(phase, t) - ki.w_W.cross(aW).dot(kj.w_W - ki.w_W);
+        if (nu) (*nu)(row) = driverSpeed_radps(phase, t);
+        if (phi) {
+          const Vec3 fW = vecW(i, p.f_i_B), gW = vecW(j, p.g_j_B);
+          const double theta = std::atan2(aW.dot(fW.cross(gW)), fW.dot(gW)) + model_.driver->initial_angle_rad;
+          (*phi)(row) = wrapPi(theta - phase);
+        }
+        break;
+      }
+    }
+    row += p.rows();
+  }
+}
+
+double System::clearanceOf(const ClearanceRuntime& cr, const BodyKinematics& ks, const Vec3& n_W) const {
+  double c = cr.params.radial_clearance_m;
+  if (cr.extra_clearance) c += cr.extra_clearance(cr.socket >= 0 ? Vec3(ks.R_WB.transpose() * n_W) : n_W);
+  return c;
+}
+
+void System::contactForces(const ClearanceRuntime& cr, const std::vector<BodyKinematics>& k, Eigen::VectorXd& Q,
+                           double* powers, ContactSample* out) const {
+  static const BodyKinematics groundKin{};
+  const BodyKinematics& kb = cr.ball >= 0 ? k[cr.ball] : groundKin;
+  const BodyKinematics& ks = cr.socket >= 0 ? k[cr.socket] : groundKin;
+  const Vec3 Pb = kb.r_W + kb.R_WB * cr.s_ball_B;
+  const Vec3 Ps = ks.r_W + ks.R_WB * cr.s_socket_B;
+  const Vec3 e = Pb - Ps;
+  const double dist = e.norm();
+  if (out) {
+    *out = ContactSample{};
+    out->e_W_m = e;
+    out->R_W_socket = ks.R_WB;
+    out->p_socket_W_m = Ps;
+  }
+  if (dist < 1e-300) {
+    if (out) out->penetration_m = -cr.params.radial_clearance_m;
+    return;
+  }
+  const Vec3 n = e / dist;
+  const double delta = dist - clearanceOf(cr, ks, n);
+  const Vec3 Vb = kb.v_W + kb.w_W.cross(Pb - kb.r_W);
+  const Vec3 Vs = ks.v_W + ks.w_W.cross(Ps - ks.r_W);
+  const double ddelta = n.dot(Vb - Vs);
+  if (out) {
+    out->penetration_m = delta;
+    out->penetration_rate_mps = ddelta;
+    out->n_W = n;
+  }
+  if (delta <= 0.0) return;
+
+  const double Fel = cr.law.elasticForce_N(delta);
+  const double Fn = cr.law.force_N(delta, ddelta, cr.impact_velocity_mps);
+  const Vec3 pc = Pb + (cr.params.ball_radius_m * contactRadiusFactor_) * n;
+  const Vec3 vrel = (kb.v_W + kb.w_W.cross(pc - kb.r_W)) - (ks.v_W + ks.w_W.cross(pc - ks.r_W));
+  const Vec3 vt = vrel - n.dot(vrel) * n;
+  const Vec3 Ft = contact::ambrosioFrictionForce_N(cr.params.friction, Fn, vt);
+  const Vec3 F_ball = -Fn * n + Ft;
+  if (cr.ball >= 0) {
+    Q.segment<3>(6 * cr.ball) += F_ball;
+    Q.segment<3>(6 * cr.ball + 3) += kb.R_WB.transpose() * (pc - kb.r_W).cross(F_ball);
+  }
+  if (cr.socket >= 0) {
+    Q.segment<3>(6 * cr.socket) -= F_ball;
+    Q.segment<3>(6 * cr.socket + 3) -= ks.R_WB.transpose() * (pc - ks.r_W).cross(F_ball);
+  }
+  if (powers) {
+    powers[kWorkElastic] += -Fel * ddelta;
+    powers[kWorkDamping] += -(Fn - Fel) * ddelta;
+    powers[kWorkFriction] += Ft.dot(vt);
+  }
+  if (out) {
+    out->in_contact = true;
+    out->normal_force_N = Fn;
+    out->elastic_force_N = Fel;
+    out->friction_force_W_N = Ft;
+    out->contact_point_W_m = pc;
+    out->slip_velocity_W_mps = vt;
+  }
+}
+
+void System::operator()(const State& y, State& dydt, double t) const { evaluate(y, dydt, t, nullptr); }
+
+void System::evaluate(const State& y, State& dydt, double t, std::vector<ContactSample>* contacts) const {
+  fillKinematics(y, kin_);
+  double powers[kWorkCount] = {0, 0, 0, 0, 0};
+  Q_.setZero();
+  for (int b = 0; b < nb_; ++b) {
+    const Body& bd = model_.bodies[b];
+    Q_.segment<3>(6 * b) = bd.mass_kg * model_.gravity_W_mps2;
+    const Vec3& w = kin_[b].w_B;
+    Q_.segment<3>(6 * b + 3) = -w.cross(inertia_[b] * w);
+  }
+  for (const AppliedLoad& L : model_.loads) {
+    if (L.body < 0) continue;
+    const BodyKinematics& kb = kin_[L.body];
+    const Vec3 arm = kb.R_WB * L.point_B_m;
+    Q_.segment<3>(6 * L.body) += L.force_W_N;
+    Q_.segment<3>(6 * L.body + 3) += kb.R_WB.transpose() * (arm.cross(L.force_W_N) + L.torque_W_Nm);
+    powers[kWorkApplied] += L.force_W_N.dot(kb.v_W + kb.w_W.cross(arm)) + L.torque_W_Nm.dot(kb.w_W);
+  }
+  if (contacts) contacts->resize(clearances_.size());
+  for (size_t c = 0; c < clearances_.size(); ++c)
+    contactForces(clearances_[c], kin_, Q_, powers, contacts ? &(*contacts)[c] : nullptr);
+
+  assemble(y, t, kin_, C_, &gamma_, nullptr, nullptr);
+  // Y = C M^-1 (M block diagonal: m I and J_B per body).
+  for (int b = 0; b < nb_; ++b) {
+    Y_.middleCols<3>(6 * b) = C_.middleCols<3>(6 * b) / model_.bodies[b].mass_kg;
+    Y_.middleCols<3>(6 * b + 3) = C_.middleCols<3>(6 * b + 3) * inertiaInv_[b];
+  }
+  S_.noalias() = Y_ * C_.transpose();
+  rhs_.noalias() = Y_ * Q_;
+  rhs_ -= gamma_;
+  ldlt_.compute(S_);
+  lambda_ = ldlt_.solve(rhs_);
+  Q_.noalias() -= C_.transpose() * lambda_;
+  for (int b = 0; b < nb_; ++b) {
+    udot_.segment<3>(6 * b) = Q_.segment<3>(6 * b) / model_.bodies[b].mass_kg;
+    udot_.segment<3>(6 * b + 3) = inertiaInv_[b] * Q_.segment<3>(6 * b + 3);
+  }
+
+  dydt.resize(y.size());
+  for (int b = 0; b < nb_; ++b) {
+    const double* q = &y[qOffset(b)];
+    const double* u = &y[uOffset(b)];
+    double* dq = &dydt[qOffset(b)];
+    dq[0] = u[0];
+    dq[1] = u[1];
+    dq[2] = u[2];
+    // dp/dt = 1/2 p (x) (0, omega_B)
+    const double w = q[3], x = q[4], yy = q[5], z = q[6];
+    const double ox = u[3], oy = u[4], oz = u[5];
+    dq[3] = -0.5 * (x * ox + yy * oy + z * oz);
+    dq[4] = 0.5 * (w * ox + yy * oz - z * oy);
+    dq[5] = 0.5 * (w * oy + z * ox - x * oz);
+    dq[6] = 0.5 * (w * oz + x * oy - yy * ox);
+    for (int k = 0; k < 6; ++k) dydt[uOffset(b) + k] = udot_(6 * b + k);
+  }
+  if (model_.driver) {
+    const double phase = y[phaseOffset()];
+    const double speed = driverSpeed_radps(phase, t);
+    dydt[phaseOffset()] = speed;
+    // Power of the driver: the only rheonomic constraint, -lambda * nu.
+    powers[kWorkDriver] = -lambda_(driverRow_) * speed;
+  }
+  for (int w = 0; w < kWorkCount; ++w) dydt[workOffset() + w] = powers[w];
+}
+
+Eigen::VectorXd System::multipliers(const State& y, double t) const {
+  State dydt(y.size());
+  evaluate(y, dydt, t, nullptr);
+  return lambda_;
+}
+
+Eigen::VectorXd System::positionErrors(const State& y) const {
+  fillKinematics(y, kin_);
+  Eigen::VectorXd phi(m_);
+  assemble(y, 0.0, kin_, C_, nullptr, nullptr, &phi);
+  return phi;
+}
+
+Eigen::VectorXd System::velocityErrors(const State& y) const {
+  fillKinematics(y, kin_);
+  Eigen::VectorXd nu(m_);
+  assemble(y, 0.0, kin_, C_, nullptr, &nu, nullptr);
+  Eigen::VectorXd u(6 * nb_);
+  for (int b = 0; b < nb_; ++b)
+    for (int k = 0; k < 6; ++k) u(6 * b + k) = y[uOffset(b) + k];
+  return C_ * u - nu;
+}
+
+int System::project(State& y, double positionTolerance, int maxIterations) const {
+  int it = 0;
+  Eigen::VectorXd phi(m_);
+  for (; it < maxIterations; ++it) {
+    fillKinematics(y, kin_);
+    assemble(y, 0.0, kin_, C_, nullptr, nullptr, &phi);
+    if (phi.lpNorm<Eigen::Infinity>() <= positionTolerance) break;
+    for (int b = 0; b < nb_; ++b) {
+      Y_.middleCols<3>(6 * b) = C_.middleCols<3>(6 * b) / model_.bodies[b].mass_kg;
+      Y_.middleCols<3>(6 * b + 3) = C_.middleCols<3>(6 * b + 3) * inertiaInv_[b];
+    }
+    S_.noalias() = Y_ * C_.transpose();
+    const Eigen::VectorXd mu = S_.ldlt().solve(phi);
+    const Eigen::VectorXd du = -(Y_.transpose() * mu);  // M^-1 C^T mu, M^-1 symmetric
+    for (int b = 0; b < nb_; ++b) {
+      double* q = &y[qOffset(b)];
+      for (int k = 0; k < 3; ++k) q[k] += du(6 * b + k);
+      const Vec3 dth = du.segment<3>(6 * b + 3);
+      Eigen::Quaterniond p(q[3], q[4], q[5], q[6]);
+      const double ang = dth.norm();
+      const Eigen::Quaterniond dq = ang > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(ang, dth / ang))
+                                            : Eigen::Quaterniond::Identity();
+      p = (p * dq).normalized();
+      q[3] = p.w();
+      q[4] = p.x();
+      q[5] = p.y();
+      q[6] = p.z();
+    }
+  }
+  for (int b = 0; b < nb_; ++b) {  // renormalise the Euler parameters in any case
+    double* q = &y[qOffset(b)];
+    const double nrm = std::sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
+    for (int k = 3; k < 7; ++k) q[k] /= nrm;
+  }
+  projectVelocities(y);
+  return it;
+}
+
+void System::projectVelocities(State& y) const {
+  fillKinematics(y, kin_);
+  Eigen::VectorXd nu(m_);
+  assemble(y, 0.0, kin_, C_, nullptr, &nu, nullptr);
+  Eigen::VectorXd u(6 * nb_);
+  for (int b = 0; b < nb_; ++b)
+    for (int k = 0; k < 6; ++k) u(6 * b + k) = y[uOffset(b) + k];
+  for (int b = 0; b < nb_; ++b) {
+    Y_.middleCols<3>(6 * b) = C_.middleCols<3>(6 * b) / model_.bodies[b].mass_kg;
+    Y_.middleCols<3>(6 * b + 3) = C_.middleCols<3>(6 * b + 3) * inertiaInv_[b];
+  }
+  S_.noalias() = Y_ * C_.transpose();
+  const Eigen::VectorXd mu = S_.ldlt().solve(C_ * u - nu);
+  u -= Y_.transpose() * mu;
+  for (int b = 0; b < nb_; ++b)
+    for (int k = 0; k < 6; ++k) y[uOffset(b) + k] = u(6 * b + k);
+}
+
+double System::kineticEnergy_J(const State& y) const {
+  double T = 0.0;
+  for (int b = 0; b < nb_; ++b) {
+    const double* u = &y[uOffset(b)];
+    const Vec3 v(u[0], u[1], u[2]), w(u[3], u[4], u[5]);
+    T += 0.5 * model_.bodies[b].mass_kg * v.squaredNorm() + 0.5 * w.dot(inertia_[b] * w);
+  }
+  return T;
+}
+
+double System::potentialEnergy_J(const State& y) const {
+  double V = 0.0;
+  for (int b = 0; b < nb_; ++b) {
+    const double* q = &y[qOffset(b)];
+    V -= model_.bodies[b].mass_kg * model_.gravity_W_mps2.dot(Vec3(q[0], q[1], q[2]));
+  }
+  return V;
+}
+
+double System::contactElasticEnergy_J(const State& y) const {
+  double U = 0.0;
+  for (int c = 0; c < clearanceCount(); ++c) U += clearances_[c].law.elasticEnergy_J(penetration_m(y, c));
+  return U;
+}
+
+double System::penetration_m(const State& y, int k) const {
+  const ClearanceRuntime& cr = clearances_[k];
+  auto pose = [&](int b, const Vec3& s, Mat3* R) -> Vec3 {
+    if (b < 0) {
+      if (R) R->setIdentity();
+      return s;
+    }
+    const double* q = &y[qOffset(b)];
+    const Mat3 Rb = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    if (R) *R = Rb;
+    return Vec3(q[0], q[1], q[2]) + Rb * s;
+  };
+  BodyKinematics ks;
+  const Vec3 e = pose(cr.ball, cr.s_ball_B, nullptr) - pose(cr.socket, cr.s_socket_B, &ks.R_WB);
+  const double d = e.norm();
+  if (d < 1e-300) return -cr.params.radial_clearance_m;
+  return d - clearanceOf(cr, ks, e / d);
+}
+
+double System::penetrationRate_mps(const State& y, int k) const {
+  std::vector<BodyKinematics> kk(nb_);
+  fillKinematics(y, kk);
+  ContactSample s;
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(6 * nb_);
+  contactForces(clearances_[k], kk, Q, nullptr, &s);
+  return s.penetration_rate_mps;
+}
+
+}  // namespace jw::mb

@@ -1,0 +1,140 @@
+#pragma once
+// The equations of motion of a spatial rigid multibody system in body
+// (absolute) coordinates with Lagrange multipliers:
+//   M du/dt + C^T lambda = Q(q, u, t),   C du/dt = gamma - Baumgarte terms,
+// position q_b = [r (world), Euler parameters p], velocity u_b = [v (world),
+// omega (body frame)], M_b = diag(m I, J_B). The multipliers are eliminated
+// per evaluation through the Schur complement C M^-1 C^T (M is block
+// diagonal), so one evaluation costs one small dense factorisation.
+//
+// Why this formulation: it is general (any tree or loop of joints, no
+// topology analysis), the constraint reactions come out directly (the guide
+// friction effect needs the prismatic joint's normal reaction), and drift is
+// removed by coordinate projection (mass-weighted, Newton) when it exceeds a
+// tolerance, so the accuracy does not depend on tuning Baumgarte gains.
+//
+// The integrator state y = [q (7n), u (6n), driver phase, work integrals].
+#include <functional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/contact/normal_contact_law.h"
+#include "core/multibody/constraint_rows.h"
+#include "core/multibody/model.h"
+
+namespace jw::mb {
+
+using State = std::vector<double>;
+
+// The work integrals carried in the state so the energy balance can be closed.
+enum WorkIndex { kWorkDriver = 0, kWorkElastic, kWorkDamping, kWorkFriction, kWorkApplied, kWorkCount };
+
+// What a clearance joint does at one instant (for outputs and events).
+struct ContactSample {
+  double penetration_m = 0.0;     // delta = |e| - c (negative: gap)
+  double penetration_rate_mps = 0.0;
+  double normal_force_N = 0.0;
+  double elastic_force_N = 0.0;
+  Vec3 friction_force_W_N = Vec3::Zero();  // on the ball
+  Vec3 e_W_m = Vec3::Zero();               // ball centre minus socket centre
+  Vec3 n_W = Vec3::Zero();
+  Vec3 contact_point_W_m = Vec3::Zero();
+  Vec3 slip_velocity_W_mps = Vec3::Zero();  // tangential velocity of ball relative to socket at the contact point
+  Mat3 R_W_socket = Mat3::Identity();
+  Vec3 p_socket_W_m = Vec3::Zero();
+  bool in_contact = false;
+};
+
+// A hook for a worn shell: extra clearance (m) in direction n_S of the socket frame.
+using ShellClearanceFn = std::function<double(const Vec3& n_S)>;
+
+class System {
+ public:
+  explicit System(const Model& model);
+
+  const Model& model() const { return model_; }
+  int bodyCount() const { return nb_; }
+  int constraintCount() const { return m_; }
+  int stateSize() const { return workOffset() + kWorkCount; }
+  int qOffset(int b) const { return 7 * b; }
+  int uOffset(int b) const { return 7 * nb_ + 6 * b; }
+  int phaseOffset() const { return 13 * nb_; }  // only meaningful with a driver
+  int workOffset() const { return 13 * nb_ + (model_.driver ? 1 : 0); }
+  bool hasDriver() const { return model_.driver.has_value(); }
+
+  // The state at assembly, t = 0, with the initial velocities of the model (not yet projected).
+  State assemblyState() const;
+
+  // Right-hand side dy/dt = f(y, t); the form odeint calls.
+  void operator()(const State& y, State& dydt, double t) const;
+  // The same, also returning the accelerations and contact samples.
+  void evaluate(const State& y, State& dydt, double t, std::vector<ContactSample>* contacts) const;
+
+  // Position constraint errors (m or rad) and velocity constraint errors.
+  Eigen::VectorXd positionErrors(const State& y) const;
+  Eigen::VectorXd velocityErrors(const State& y) const;
+  // Mass-weighted projection of positions (Newton) then velocities onto the
+  // constraint manifold; quaternions renormalised. Returns iterations used.
+  int project(State& y, double positionTolerance, int maxIterations = 10) const;
+  void projectVelocities(State& y) const;
+
+  // Energies: kinetic, gravitational potential, elastic contact.
+  double kineticEnergy_J(const State& y) const;
+  double potentialEnergy_J(const State& y) const;
+  double contactElasticEnergy_J(const State& y) const;
+
+  // Clearance joints.
+  int clearanceCount() const { return static_cast<int>(clearances_.size()); }
+  double penetration_m(const State& y, int k) const;
+  double penetrationRate_mps(const State& y, int k) const;
+  const contact::NormalContactLaw& contactLaw(int k) const { return clearances_[k].law; }
+  // Discrete state of each clearance joint: impact velocity recorded at onset.
+  void setImpactVelocity(int k, double v0_mps) const { clearances_[k].impact_velocity_mps = v0_mps; }
+  double impactVelocity(int k) const { return clearances_[k].impact_velocity_mps; }
+  void setShellClearance(int k, ShellClearanceFn fn) { clearances_[k].extra_clearance = std::move(fn); }
+
+  // Driver constraint row (for the driver torque) and the reaction multipliers.
+  BodyKinematics kinematics(const State& y, int b) const;
+  Eigen::VectorXd multipliers(const State& y, double t) const;
+  double driverSpeed_radps(double phase_rad, double t) const;
+  double driverAcceleration_radps2(double phase_rad, double t) const;
+
+  // Fraction of the contact point along n from the ball centre: rho = R1 (ball surface).
+  void setContactPointRadiusFactor(double f) { contactRadiusFactor_ = f; }
+
+ private:
+  struct ClearanceRuntime {
+    int ball = -1, socket = -1;
+    Vec3 s_ball_B = Vec3::Zero(), s_socket_B = Vec3::Zero();
+    contact::ClearanceContactParams params;
+    contact::NormalContactLaw law;
+    mutable double impact_velocity_mps = 0.0;
+    ShellClearanceFn extra_clearance;
+  };
+
+  void fillKinematics(const State& y, std::vector<BodyKinematics>& k) const;
+  // Jacobian C (m x 6n), velocity right-hand side nu, gamma; optionally position errors.
+  void assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd& C,
+                Eigen::VectorXd* gamma, Eigen::VectorXd* nu, Eigen::VectorXd* phi) const;
+  double clearanceOf(const ClearanceRuntime& cr, const BodyKinematics& ks, const Vec3& n_W) const;
+  void contactForces(const ClearanceRuntime& cr, const std::vector<BodyKinematics>& k, Eigen::VectorXd& Q,
+                     double* powers, ContactSample* out) const;
+
+  Model model_;
+  int nb_ = 0;
+  int m_ = 0;
+  std::vector<Primitive> prims_;
+  int driverRow_ = -1;
+  std::vector<ClearanceRuntime> clearances_;
+  std::vector<Mat3> inertia_, inertiaInv_;
+  double contactRadiusFactor_ = 1.0;
+
+  // Work space reused by every evaluation (one System per run; not thread-safe).
+  mutable std::vector<BodyKinematics> kin_;
+  mutable Eigen::MatrixXd C_, Y_, S_;
+  mutable Eigen::VectorXd gamma_, Q_, rhs_, lambda_, udot_;
+  mutable Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+};
+
+}  // namespace jw::mb

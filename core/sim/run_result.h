@@ -1,0 +1,43 @@
+#pragma once
+// What one engine run produces: sampled output channels, solver statistics,
+// contact events and the energy balance. Plain data; the database stores it.
+#include <string>
+#include <vector>
+
+#include "core/multibody/integrator.h"
+
+namespace jw::sim {
+
+struct EnergyBalance {
+  double kinetic_start_J = 0.0, kinetic_end_J = 0.0;
+  double potential_start_J = 0.0, potential_end_J = 0.0;
+  double work_driver_J = 0.0, work_elastic_J = 0.0, work_damping_J = 0.0, work_friction_J = 0.0,
+         work_applied_J = 0.0;
+  double residual_J = 0.0;  // (T + V)_end - (T + V)_start - sum of works: zero for an exact integration
+  double scale_J = 0.0;     // the largest energy term, for a relative figure
+  double relativeResidual() const { return scale_J > 0 ? residual_J / scale_J : 0.0; }
+};
+
+struct ContactInterval {
+  double start_s = 0.0, end_s = 0.0;  // a free-flight interval: contact lost at start, regained at end
+  double impact_velocity_mps = 0.0;   // d(delta)/dt at the re-contact
+};
+
+struct RunResult {
+  // One entry per output sample.
+  std::vector<double> time_s, crank_angle_deg, slider_x_m, slider_v_mps, slider_a_mps2;
+  std::vector<double> contact_force_N, penetration_m, friction_force_N;
+  std::vector<double> e_x_m, e_y_m, e_z_m;  // ball centre minus socket centre, world frame
+  std::vector<int> contact_state;            // 0 free flight, 1 onset within the sample interval, 2 contact
+
+  mb::IntegrationStats stats;
+  std::vector<mb::ContactEvent> events;
+  std::vector<ContactInterval> free_flights;
+  EnergyBalance energy;
+  double wall_time_s = 0.0;
+  double max_position_drift = 0.0;
+  bool cancelled = false;
+  std::string log;
+};
+
+}  // namespace jw::sim
