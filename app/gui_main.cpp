@@ -1,2 +1,75 @@
-// Placeholder until the workbench shell lands.
-int main() { return 0; }
+// jointwear: the workbench GUI. Usage: jointwear [--project PATH] [--help] [--version]
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QMessageBox>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+
+#include "jw/version.h"
+#include "ui/gl_format.h"
+#include "ui/main_window.h"
+#include "ui/project_session.h"
+
+namespace {
+
+const char* const kUsage =
+    "Usage: jointwear [--project PATH]\n"
+    "JointWear workbench: clearance spherical joint dynamics, wear prediction and test-rig comparison.\n"
+    "\n"
+    "  --project PATH  open the project file PATH (created with the reference study if missing);\n"
+    "                  default: default.jwdb in the application data folder\n"
+    "  -h, --help      show this help and exit\n"
+    "  -v, --version   show the version and exit\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // --help and --version must work without a display, so they are answered before
+  // QApplication (which needs one) exists.
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--version") || !std::strcmp(argv[i], "-v")) {
+      std::printf("jointwear %s\n", jw::kVersion);
+      return 0;
+    }
+  }
+
+  QCoreApplication::setOrganizationName(QStringLiteral("JointWear"));
+  QCoreApplication::setApplicationName(QStringLiteral("jointwear"));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(jw::kVersion));
+  // VTK inside QOpenGLWidget needs this format, and it must be the default before
+  // QApplication creates the shared context.
+  jw::ui::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setApplicationDisplayName(QStringLiteral("JointWear"));
+
+  // Parsed after QApplication so Qt's own options (-platform, -style, ...) are removed.
+  QCommandLineParser parser;
+  const QCommandLineOption project(QStringLiteral("project"), QStringLiteral("Project file to open."),
+                                   QStringLiteral("PATH"));
+  parser.addOption(project);
+  if (!parser.parse(QApplication::arguments()) || !parser.positionalArguments().isEmpty()) {
+    const QString why = parser.errorText().isEmpty()
+                            ? QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().value(0))
+                            : parser.errorText();
+    std::fprintf(stderr, "jointwear: %s\n%s", qPrintable(why), kUsage);
+    return 2;
+  }
+  const QString path = parser.isSet(project) ? parser.value(project) : jw::ui::defaultProjectPath();
+
+  jw::ui::MainWindow window;
+  QString error;
+  const bool opened = window.openProject(path, /*createIfMissing=*/true, &error);
+  window.show();
+  if (!opened) {
+    QTimer::singleShot(0, &window, [&window, error] {
+      QMessageBox::warning(&window, QStringLiteral("JointWear"), error);
+    });
+  }
+  return QApplication::exec();
+}

@@ -140,9 +140,9 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   scalarBar_->SetLookupTable(mapper_->GetLookupTable());
   scalarBar_->SetNumberOfLabels(5);
   scalarBar_->SetLabelFormat("%.0f");
-  scalarBar_->SetPosition(0.85, 0.08);
+  scalarBar_->SetPosition(0.84, 0.08);
   scalarBar_->SetWidth(0.12);
-  scalarBar_->SetHeight(0.72);
+  scalarBar_->SetHeight(0.68);
   scalarBar_->SetBarRatio(0.3);
   scalarBar_->UnconstrainedFontSizeOn();
   scalarBar_->GetTitleTextProperty()->SetFontSize(14);
@@ -201,7 +201,7 @@ void VtkView::resetCamera() {
   cam->SetPosition(1.0, -1.6, 0.9);
   cam->SetViewUp(0, 0, 1);
   renderer_->ResetCamera();
-  cam->Zoom(1.15);
+  cam->Zoom(0.95);
   update();
 }
 
