@@ -150,7 +150,18 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
     prims_.push_back(pr);
   }
   m_ = 0;
-  for (const Primitive& p : prims_) m_ += p.rows();
+  rowsOfBody_.assign(nb_, {});
+  for (const Primitive& p : prims_) {
+    for (int r = 0; r < p.rows(); ++r) {
+      if (p.body_i >= 0) rowsOfBody_[p.body_i].push_back(m_ + r);
+      if (p.body_j >= 0) rowsOfBody_[p.body_j].push_back(m_ + r);
+    }
+    m_ += p.rows();
+  }
+  for (int b = 0; b < nb_; ++b)
+    if (static_cast<int>(rowsOfBody_[b].size()) > kMaxRowsPerBody)
+      throw std::invalid_argument("body '" + model_.bodies[b].name + "' has more than " +
+                                  std::to_string(kMaxRowsPerBody) + " constraint equations");
   if (m_ >= 6 * nb_) throw std::invalid_argument("the joints leave the mechanism no degree of freedom");
 
   kin_.resize(nb_);
@@ -437,20 +448,33 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
     contactForces(clearances_[c], kin_, Q_, powers, contacts ? &(*contacts)[c] : nullptr);
 
   assemble(y, t, kin_, C_, &gamma_, nullptr, nullptr);
-  // Y = C M^-1 (M block diagonal: m I and J_B per body).
+  // S = C M^-1 C^T and C M^-1 Q, summed body by body over the rows that touch
+  // each body (a joint row touches at most two bodies: S is mostly sparse).
+  S_.setZero();
+  rhs_ = -gamma_;
   for (int b = 0; b < nb_; ++b) {
-    Y_.middleCols<3>(6 * b) = C_.middleCols<3>(6 * b) / model_.bodies[b].mass_kg;
-    Y_.middleCols<3>(6 * b + 3) = C_.middleCols<3>(6 * b + 3) * inertiaInv_[b];
+    const std::vector<int>& idx = rowsOfBody_[b];
+    const int k = static_cast<int>(idx.size());
+    Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRowsPerBody, 6> Cb(k, 6), Yb(k, 6);
+    for (int r = 0; r < k; ++r) Cb.row(r) = C_.block<1, 6>(idx[r], 6 * b);
+    Yb.leftCols<3>() = Cb.leftCols<3>() / model_.bodies[b].mass_kg;
+    Yb.rightCols<3>() = Cb.rightCols<3>() * inertiaInv_[b];
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRowsPerBody, kMaxRowsPerBody> Sb =
+        Yb.lazyProduct(Cb.transpose());
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRowsPerBody, 1> rb = Yb.lazyProduct(Q_.segment<6>(6 * b));
+    for (int r = 0; r < k; ++r) {
+      rhs_(idx[r]) += rb(r);
+      for (int c = 0; c < k; ++c) S_(idx[r], idx[c]) += Sb(r, c);
+    }
   }
-  S_.noalias() = Y_ * C_.transpose();
-  rhs_.noalias() = Y_ * Q_;
-  rhs_ -= gamma_;
-  ldlt_.compute(S_);
-  lambda_ = ldlt_.solve(rhs_);
-  Q_.noalias() -= C_.transpose() * lambda_;
+  llt_.compute(S_);
+  lambda_ = rhs_;
+  llt_.solveInPlace(lambda_);
   for (int b = 0; b < nb_; ++b) {
-    udot_.segment<3>(6 * b) = Q_.segment<3>(6 * b) / model_.bodies[b].mass_kg;
-    udot_.segment<3>(6 * b + 3) = inertiaInv_[b] * Q_.segment<3>(6 * b + 3);
+    Eigen::Matrix<double, 6, 1> f = Q_.segment<6>(6 * b);
+    for (int row : rowsOfBody_[b]) f -= C_.block<1, 6>(row, 6 * b).transpose() * lambda_(row);
+    udot_.segment<3>(6 * b) = f.head<3>() / model_.bodies[b].mass_kg;
+    udot_.segment<3>(6 * b + 3) = inertiaInv_[b] * f.tail<3>();
   }
 
   dydt.resize(y.size());

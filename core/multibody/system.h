@@ -124,7 +124,9 @@ class System {
   Model model_;
   int nb_ = 0;
   int m_ = 0;
+  static constexpr int kMaxRowsPerBody = 36;
   std::vector<Primitive> prims_;
+  std::vector<std::vector<int>> rowsOfBody_;  // constraint rows that involve each body
   int driverRow_ = -1;
   std::vector<ClearanceRuntime> clearances_;
   std::vector<Mat3> inertia_, inertiaInv_;
@@ -134,7 +136,7 @@ class System {
   mutable std::vector<BodyKinematics> kin_;
   mutable Eigen::MatrixXd C_, Y_, S_;
   mutable Eigen::VectorXd gamma_, Q_, rhs_, lambda_, udot_;
-  mutable Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  mutable Eigen::LLT<Eigen::MatrixXd> llt_;  // C M^-1 C^T is symmetric positive definite (joints not redundant)
 };
 
 }  // namespace jw::mb
