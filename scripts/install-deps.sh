@@ -9,7 +9,7 @@ PKGS=(
   libeigen3-dev libsqlite3-dev libboost-dev libsundials-dev
   libceres-dev libnlopt-cxx-dev libfftw3-dev libfast-float-dev libmatio-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
-  xvfb xauth libgl1-mesa-dri poppler-utils sqlite3
+  xvfb xauth x11-utils libgl1-mesa-dri poppler-utils sqlite3
 )
 missing=()
 for p in "${PKGS[@]}"; do
