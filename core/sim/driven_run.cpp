@@ -83,8 +83,10 @@ RunResult runStudy(const study::Study& st, const RunOptions& opt) {
     std::vector<double> samples;
     samples.reserve(n);
     for (long k = 1; k < n; ++k) samples.push_back(t0 + k / fs);
+    const auto rec0 = std::chrono::steady_clock::now();
     record(t0, y);
     ok = integ.integrate(y, t, driven ? samples.back() : tEnd, samples, record, progress);
+    res.recorded_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - rec0).count();
   }
   res.cancelled = !ok;
   res.stats = integ.stats();

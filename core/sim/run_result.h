@@ -35,6 +35,7 @@ struct RunResult {
   std::vector<ContactInterval> free_flights;
   EnergyBalance energy;
   double wall_time_s = 0.0;
+  double recorded_wall_time_s = 0.0;  // the recorded cycles alone, after settling
   double max_position_drift = 0.0;
   bool cancelled = false;
   std::string log;

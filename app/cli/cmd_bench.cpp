@@ -1,0 +1,55 @@
+// jointwear-cli bench: speed figures of the engine. One steady crank cycle of
+// Scheme 2 (0.25 mm, Hertz + Flores + friction, 60 r/min) after the settling
+// cycles, repeated; and the accuracy of the default tolerance against a run at
+// 100 times tighter tolerance.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "cli_command.h"
+#include "core/sim/driven_run.h"
+#include "study_locator.h"
+
+namespace jw::cli {
+namespace {
+
+double rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args a(argv, {"study", "scheme", "repeat"}, {});
+  const std::string path = a.value("study").value_or(findBundledStudy("rssp-reference.json"));
+  const int scheme = a.intValue("scheme", 2);
+  const int repeat = a.intValue("repeat", 5);
+  if (repeat < 1) throw UsageError("--repeat must be at least 1");
+  study::Study st = study::loadStudyFile(path, scheme);
+  std::vector<double> cycleWall;
+  sim::RunResult last;
+  for (int i = 0; i < repeat; ++i) {
+    last = sim::runStudy(st);
+    cycleWall.push_back(last.recorded_wall_time_s);
+  }
+  std::sort(cycleWall.begin(), cycleWall.end());
+  const double rtol = st.run.integrator.relative_tolerance;
+  study::Study tight = st;
+  tight.run.integrator.relative_tolerance = rtol / 100.0;
+  const sim::RunResult ref = sim::runStudy(tight);
+  const double rmsDefault = rms(last.slider_a_mps2), rmsTight = rms(ref.slider_a_mps2);
+  std::cout << std::setprecision(4) << st.name << " / " << st.scheme_name << "\n"
+            << "  one steady cycle, rtol " << rtol << ": median " << 1e3 * cycleWall[cycleWall.size() / 2]
+            << " ms, min " << 1e3 * cycleWall.front() << " ms over " << repeat << " runs (" << last.stats.steps
+            << " steps, " << last.stats.rhs_evaluations << " evaluations incl. settling)\n"
+            << "  acceleration RMS " << rmsDefault << " m/s^2 vs " << rmsTight << " m/s^2 at rtol " << rtol / 100.0
+            << ": " << 100.0 * std::abs(rmsDefault - rmsTight) / rmsTight << " % apart\n";
+  return 0;
+}
+
+const CliRegistration reg({"bench", "bench [--study STUDY.json] [--scheme N] [--repeat R]",
+                           "Time one steady crank cycle and check the default tolerance against a 100x tighter one.", run});
+
+}  // namespace
+}  // namespace jw::cli
