@@ -43,7 +43,7 @@ vtkSmartPointer<vtkLookupTable> makeLookupTable() {
 // the main camera's orientation: the user always knows where x/y/z are.
 void addOrientationTriad(vtkRenderWindow* window, vtkRenderer* main) {
   auto corner = vtkSmartPointer<vtkRenderer>::New();
-  corner->SetViewport(0.0, 0.0, 0.18, 0.22);
+  corner->SetViewport(0.0, 0.0, 0.2, 0.24);
   corner->SetLayer(1);
   corner->InteractiveOff();
   auto axes = vtkSmartPointer<vtkAxesActor>::New();
@@ -67,7 +67,7 @@ void addOrientationTriad(vtkRenderWindow* window, vtkRenderer* main) {
     double dir[3];
     src->GetDirectionOfProjection(dir);
     dst->SetFocalPoint(0, 0, 0);
-    dst->SetPosition(-4.2 * dir[0], -4.2 * dir[1], -4.2 * dir[2]);
+    dst->SetPosition(-5.0 * dir[0], -5.0 * dir[1], -5.0 * dir[2]);
     dst->SetViewUp(src->GetViewUp());
     static_cast<vtkRenderer*>(clientData)->ResetCameraClippingRange();
   });
