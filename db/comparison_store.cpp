@@ -17,7 +17,7 @@ qint64 addComparison(Project& project, const QString& name, qint64 experiment_id
   project.transaction([&] {
     exec(d, QStringLiteral("INSERT INTO comparisons (project_id, name, experiment_id, statistics_json, created_at) "
                            "VALUES (?, ?, ?, ?, ?)"),
-         {project.projectId(), name, idOrNull(experiment_id), QString::fromUtf8(statistics_json), detail::nowIso()});
+         {project.projectId(), detail::text(name), idOrNull(experiment_id), detail::text(QString::fromUtf8(statistics_json)), detail::nowIso()});
     id = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
     for (qint64 s : simulation_ids)
       exec(d, QStringLiteral("INSERT INTO comparison_simulations (comparison_id, simulation_id) VALUES (?, ?)"), {id, s});
@@ -42,7 +42,7 @@ qint64 addReport(Project& project, const QString& name, qint64 comparison_id, co
   project.transaction([&] {
     exec(d, QStringLiteral("INSERT INTO reports (project_id, comparison_id, name, format, content, created_at) "
                            "VALUES (?, ?, ?, ?, ?, ?)"),
-         {project.projectId(), idOrNull(comparison_id), name, format, content, detail::nowIso()});
+         {project.projectId(), idOrNull(comparison_id), detail::text(name), detail::text(format), content, detail::nowIso()});
     id = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
   });
   return id;

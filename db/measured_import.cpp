@@ -99,9 +99,10 @@ ImportReport importMeasuredFiles(Project& project, const QStringList& files, con
                                             (key.scheme.empty() ? std::string("?") : key.scheme));
       exec(d, QStringLiteral("INSERT INTO experiments (project_id, name, rig, scheme, date, operator, notes, "
                              "metadata_json, created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-           {project.projectId(), name, QString::fromStdString(key.rig), QString::fromStdString(key.scheme),
-            QString::fromStdString(metaOf(md, "date")), QString::fromStdString(metaOf(md, "operator")),
-            QString::fromStdString(metaOf(md, "notes")), metadataJson(md), detail::nowIso()});
+           {project.projectId(), detail::text(name), detail::text(QString::fromStdString(key.rig)),
+            detail::text(QString::fromStdString(key.scheme)), detail::text(QString::fromStdString(metaOf(md, "date"))),
+            detail::text(QString::fromStdString(metaOf(md, "operator"))),
+            detail::text(QString::fromStdString(metaOf(md, "notes"))), metadataJson(md), detail::nowIso()});
       const qint64 id = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
       report.experiment_ids.push_back(id);
       if (!wear) experiments[key] = id;
@@ -116,7 +117,7 @@ ImportReport importMeasuredFiles(Project& project, const QStringList& files, con
       for (const auto& trial : rec->trials) {
         exec(d, QStringLiteral("INSERT INTO trials (experiment_id, number, source_file, angle_source, metadata_json) "
                                "VALUES (?, ?, ?, ?, ?)"),
-             {exp, trial.number, QString::fromStdString(rec->file), QString::fromStdString(trial.angle_source),
+             {exp, trial.number, QString::fromStdString(rec->file), detail::text(QString::fromStdString(trial.angle_source)),
               metadataJson(rec->metadata)});
         const qint64 tid = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
         for (const auto& c : trial.channels)

@@ -114,6 +114,7 @@ std::unique_ptr<Project> Project::open(const QString& path) {
       scalar(d, QStringLiteral("SELECT count(*) FROM sqlite_master")).toInt() > 0)
     throw DbError(("'" + path + "' is an SQLite database but not a JointWear project; it was not changed").toStdString());
 
+  if (version > 0 && version < latest) p->backupBeforeMigration(version);
   exec(d, QStringLiteral("PRAGMA journal_mode=WAL"));
   exec(d, QStringLiteral("PRAGMA synchronous=FULL"));  // a committed simulation survives a power cut
   exec(d, QStringLiteral("PRAGMA foreign_keys=ON"));
@@ -131,21 +132,23 @@ std::unique_ptr<Project> Project::open(const QString& path) {
   return p;
 }
 
+void Project::backupBeforeMigration(int from) {
+  // Copy the file before anything touches it (even the journal mode); an
+  // un-checkpointed WAL is folded in first so the copy is whole.
+  exec(db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
+  QString backup = path_ + QStringLiteral(".v%1.bak").arg(from);
+  for (int n = 2; QFileInfo::exists(backup); ++n) backup = path_ + QStringLiteral(".v%1.%2.bak").arg(from).arg(n);
+  if (!QFile::copy(path_, backup))
+    throw DbError(("cannot copy '" + path_ + "' to '" + backup + "' before migrating; nothing changed").toStdString());
+  backup_path_ = backup;
+}
+
 void Project::migrate() {
   QSqlDatabase d = db();
   const int from = schemaVersion();
   const auto steps = schemaSteps();
   if (steps.empty()) throw DbError("no schema steps compiled in (:/schema/ is empty)");
   if (from >= steps.rbegin()->first) return;
-  if (from > 0) {
-    // Copy the file before touching it; the WAL is folded in first so the copy is whole.
-    exec(d, QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
-    QString backup = path_ + QStringLiteral(".v%1.bak").arg(from);
-    for (int n = 2; QFileInfo::exists(backup); ++n) backup = path_ + QStringLiteral(".v%1.%2.bak").arg(from).arg(n);
-    if (!QFile::copy(path_, backup))
-      throw DbError(("cannot copy '" + path_ + "' to '" + backup + "' before migrating; nothing changed").toStdString());
-    backup_path_ = backup;
-  }
   for (const auto& [number, resource] : steps) {
     if (number <= from) continue;
     QFile f(resource);

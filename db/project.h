@@ -43,6 +43,7 @@ class Project {
 
  private:
   Project(QString path, QString connection);
+  void backupBeforeMigration(int from_version);
   void migrate();
   QString path_;
   QString connection_;

@@ -24,7 +24,7 @@ qint64 queueSimulation(Project& project, const SimulationRequest& r) {
     exec(d, QStringLiteral("INSERT INTO simulations (project_id, study_id, scheme_key, name, status, study_json, "
                            "engine_version, solver_settings_json, created_at) VALUES (?, ?, ?, ?, 'queued', ?, ?, ?, ?)"),
          {project.projectId(), r.study_id > 0 ? QVariant(r.study_id) : QVariant(QMetaType(QMetaType::LongLong)),
-          r.scheme_key, r.name, QString::fromStdString(r.study_json), r.engine_version,
+          detail::text(r.scheme_key), detail::text(r.name), QString::fromStdString(r.study_json), detail::text(r.engine_version),
           QString::fromStdString(r.solver_settings_json), detail::nowIso()});
     id = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
   });
@@ -37,7 +37,7 @@ void setSimulationStatus(Project& project, qint64 id, SimulationStatus s, const 
   project.transaction([&] {
     const bool final_state = s == SimulationStatus::Failed || s == SimulationStatus::Cancelled;
     QSqlQuery q = exec(d, QStringLiteral("UPDATE simulations SET status = ?, log = log || ?, finished_at = ? WHERE id = ?"),
-                       {toString(s), log, final_state ? QVariant(detail::nowIso()) : QVariant(QMetaType(QMetaType::QString)), id});
+                       {toString(s), detail::text(log), final_state ? QVariant(detail::nowIso()) : QVariant(QMetaType(QMetaType::QString)), id});
     if (q.numRowsAffected() != 1) throw DbError("no simulation " + std::to_string(id));
   });
 }
@@ -63,7 +63,7 @@ void saveFinishedSimulation(Project& project, qint64 id, const results::Simulati
     // Status last, in the same transaction: "done" implies every row above exists.
     QSqlQuery q = exec(d, QStringLiteral("UPDATE simulations SET status = 'done', wall_time_s = ?, log = log || ?, "
                                          "finished_at = ? WHERE id = ?"),
-                       {r.wall_time_s, QString::fromStdString(r.log), detail::nowIso(), id});
+                       {r.wall_time_s, detail::text(QString::fromStdString(r.log)), detail::nowIso(), id});
     if (q.numRowsAffected() != 1) throw DbError("no simulation " + std::to_string(id));
   });
 }

@@ -22,6 +22,9 @@ QVariant scalar(const QSqlDatabase& db, const QString& sql, std::initializer_lis
 QByteArray encodeFloat64(const std::vector<double>& v);  // little-endian IEEE 754, 8 bytes each
 std::vector<double> decodeFloat64(const QByteArray& blob);
 
-QString nowIso();  // UTC, ISO 8601 with milliseconds
+QString nowIso();
+
+// A null QString binds as SQL NULL; NOT NULL text columns need "" instead.
+inline QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }  // UTC, ISO 8601 with milliseconds
 
 }  // namespace jw::db::detail

@@ -21,13 +21,13 @@ qint64 addStudy(Project& project, const QString& name, const QByteArray& study_j
   QSqlDatabase d = project.db();
   project.transaction([&] {
     exec(d, QStringLiteral("INSERT INTO studies (project_id, name, notes, study_json, created_at) VALUES (?, ?, ?, ?, ?)"),
-         {project.projectId(), name, notes, QString::fromUtf8(study_json), detail::nowIso()});
+         {project.projectId(), detail::text(name), detail::text(notes), QString::fromUtf8(study_json), detail::nowIso()});
     id = detail::scalar(d, QStringLiteral("SELECT last_insert_rowid()")).toLongLong();
     if (j.contains("schemes") && j["schemes"].is_object())
       for (const auto& [key, s] : j["schemes"].items())
         exec(d, QStringLiteral("INSERT INTO study_schemes (study_id, scheme_key, name, description) VALUES (?, ?, ?, ?)"),
              {id, QString::fromStdString(key), QString::fromStdString(s.value("name", key)),
-              QString::fromStdString(s.value("description", ""))});
+              detail::text(QString::fromStdString(s.value("description", "")))});
   });
   return id;
 }
