@@ -3,6 +3,10 @@
 // writes a complete SQLite copy; Open Recent keeps the last 8 projects.
 #include <QApplication>
 #include <QChart>
+#include <QLineSeries>
+#include <QSignalSpy>
+
+#include <numbers>
 #include <QDir>
 #include <QFile>
 #include <QStandardPaths>
@@ -13,6 +17,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "core/rssp/rssp_closed_form.h"
 #include "image_checks.h"
 #include "ui/acceleration_chart.h"
 #include "ui/gl_format.h"
@@ -33,10 +38,13 @@ class TestMainWindow : public QObject {
 
  private:
   QTemporaryDir dir_;
-  static bool showAndWait(QWidget& w) {
+  // Shows the window and waits until the 3D view has put a frame on screen.
+  static bool showAndWait(jw::ui::MainWindow& w) {
+    QSignalSpy painted(w.shellView(), &QOpenGLWidget::frameSwapped);
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
-    QTest::qWait(400);  // let docks settle and the GL widget paint
+    if (painted.isEmpty() && !painted.wait(10000)) return false;
+    QTest::qWait(200);  // let the docks settle after the first frame
     return true;
   }
 };
@@ -63,8 +71,15 @@ void TestMainWindow::showsTreeChartAnd3DView() {
   QCOMPARE(m->rowCount(studies), 1);
   QCOMPARE(m->rowCount(m->index(0, 0, studies)), 4);
 
-  // Chart: one curve, drawn.
+  // Chart: one curve, core's closed form as given (the chart computes nothing).
   QCOMPARE(w.accelerationChart()->curveCount(), 1);
+  const auto* series = qobject_cast<QLineSeries*>(w.accelerationChart()->chart()->series().front());
+  QVERIFY(series);
+  QCOMPARE(series->count(), 721);
+  const double a0 = jw::rssp::sliderKinematics(jw::rssp::RsspGeometry{}, 0.0, 2.0 * std::numbers::pi).a_mps2;
+  QCOMPARE(series->at(0).x(), 0.0);
+  QVERIFY(qFuzzyCompare(series->at(0).y(), a0));
+  QCOMPARE(series->at(720).x(), 360.0);
   const QImage whole = w.grab().toImage();
   QDir().mkpath("screenshots");
   QVERIFY(whole.save("screenshots/main_window.png"));

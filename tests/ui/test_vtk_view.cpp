@@ -1,6 +1,7 @@
 // The VTK view renders inside a Qt 6 QOpenGLWidget: a coloured, opaque image that a
 // mouse drag rotates.
 #include <QDir>
+#include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QtTest>
 #include <QApplication>
@@ -22,9 +23,10 @@ class TestVtkView : public QObject {
 
  private:
   static QImage renderShown(jw::ui::VtkView& view) {
+    QSignalSpy painted(&view, &QOpenGLWidget::frameSwapped);
     view.show();
     if (!QTest::qWaitForWindowExposed(&view)) return {};
-    QTest::qWait(200);
+    if (painted.isEmpty() && !painted.wait(10000)) return {};
     return view.grabFramebuffer();
   }
 };
