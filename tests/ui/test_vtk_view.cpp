@@ -20,6 +20,7 @@ class TestVtkView : public QObject {
  private slots:
   void rendersColouredOpaqueShell();
   void mouseDragRotatesCamera();
+  void rendersAgainAfterReparenting();
 
  private:
   static QImage renderShown(jw::ui::VtkView& view) {
@@ -72,6 +73,33 @@ void TestVtkView::mouseDragRotatesCamera() {
   QVERIFY2(moved > 1e-3, "camera did not move");
   const double changed = jw::test::changedFraction(before, after);
   QVERIFY2(changed > 0.02, qPrintable(QString("only %1 of pixels changed").arg(changed)));
+}
+
+// Moving the widget to another top-level window gives it a new GL context (as docking
+// does): VTK must release the old one's resources and render in the new one.
+void TestVtkView::rendersAgainAfterReparenting() {
+  QWidget first, second;
+  first.resize(600, 480);
+  second.resize(640, 500);
+  auto* view = new jw::ui::VtkView(&first);
+  view->resize(600, 480);
+  view->setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  first.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&first));
+  QTest::qWait(100);
+  QVERIFY(jw::test::imageStats(view->grabFramebuffer()).distinctColours > 200);
+
+  view->setParent(&second);
+  view->resize(640, 500);
+  view->show();
+  second.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&second));
+  QTest::qWait(200);
+  const QImage img = view->grabFramebuffer();
+  img.save("screenshots/vtk_view_reparented.png");
+  const auto s = jw::test::imageStats(img);
+  QVERIFY2(s.distinctColours > 200, qPrintable(QString("%1 distinct colours").arg(s.distinctColours)));
+  QVERIFY2(s.opaqueFraction > 0.999, qPrintable(QString("opaque fraction %1").arg(s.opaqueFraction)));
 }
 
 int main(int argc, char** argv) {
