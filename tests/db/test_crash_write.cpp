@@ -1,0 +1,127 @@
+// A finished-simulation write is atomic under SIGKILL: this binary re-executes
+// itself as a writer that loops queue -> running -> saveFinishedSimulation,
+// is killed at random moments, and after each kill the project must pass
+// PRAGMA integrity_check and every simulation must be complete ("done" with
+// all its samples, checked value by value) or have no result rows at all.
+#include <QCoreApplication>
+#include <QProcess>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <random>
+
+#include "db/default_project.h"
+#include "db/project.h"
+#include "db/project_items.h"
+#include "db/simulation_store.h"
+
+using namespace jw::db;
+
+namespace {
+constexpr int kChannels = 4;
+constexpr int kSamples = 40000;
+constexpr int kWearRows = 30, kWearCols = 60;
+
+// The value every sample must have: a function of simulation, channel and index.
+double expected(qint64 sim, int channel, int k) { return static_cast<double>(sim) * 1000.0 + channel * 100.0 + k * 1e-3; }
+
+int writerLoop(const QString& path) {
+  auto p = Project::open(path);
+  for (;;) {
+    SimulationRequest r;
+    r.scheme_key = "2";
+    r.name = "crash-test";
+    r.study_json = "{}";
+    const qint64 id = queueSimulation(*p, r);
+    setSimulationStatus(*p, id, SimulationStatus::Running);
+    jw::results::SimulationResult res;
+    for (int c = 0; c < kChannels; ++c) {
+      jw::results::Channel ch{"ch" + std::to_string(c), "m/s^2", 5000.0, 0.0, std::vector<double>(kSamples)};
+      for (int k = 0; k < kSamples; ++k) ch.values[k] = expected(id, c, k);
+      res.channels.push_back(std::move(ch));
+    }
+    res.wear_maps.push_back({"socket", "socket", kWearRows, kWearCols, std::vector<double>(kWearRows * kWearCols, 1e-9 * id)});
+    saveFinishedSimulation(*p, id, res);
+  }
+}
+}  // namespace
+
+class TestCrashWrite : public QObject {
+  Q_OBJECT
+ private slots:
+  void killedWriterLeavesEachSimulationWholeOrAbsent() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("crash.jwdb");
+    createDefaultProject(path);
+    std::mt19937 rng(12345);
+    std::uniform_int_distribution<int> delay_ms(150, 600);
+    int done_total = 0, unfinished_total = 0;
+    qint64 checked_up_to = 0;  // samples of older simulations were compared in earlier rounds
+    for (int round = 0; round < 12; ++round) {
+      QProcess writer;
+      writer.start(QCoreApplication::applicationFilePath(), {"--crash-writer", path});
+      QVERIFY(writer.waitForStarted());
+      QTest::qWait(delay_ms(rng));
+      QCOMPARE(writer.state(), QProcess::Running);  // it must still be writing when killed
+      writer.kill();                                 // SIGKILL
+      QVERIFY(writer.waitForFinished());
+
+      auto p = Project::open(path);
+      QSqlQuery q(p->db());
+      QVERIFY(q.exec("PRAGMA integrity_check") && q.next());
+      QCOMPARE(q.value(0).toString(), QString("ok"));
+      QVERIFY(q.exec("PRAGMA foreign_key_check"));
+      QVERIFY(!q.next());
+      int done = 0, unfinished = 0;
+      // Every simulation, old or new: done <=> all result rows, each blob whole.
+      QVERIFY(q.exec(QString("SELECT count(*) FROM simulations s WHERE (s.status = 'done') != ("
+                             "(SELECT count(*) FROM simulation_channels c WHERE c.simulation_id = s.id "
+                             "AND c.sample_count = %1 AND length(c.samples) = %2) = %3 AND "
+                             "(SELECT count(*) FROM wear_maps w WHERE w.simulation_id = s.id) = 1) "
+                             "OR (s.status != 'done' AND EXISTS (SELECT 1 FROM simulation_channels c "
+                             "WHERE c.simulation_id = s.id))")
+                         .arg(kSamples).arg(kSamples * 8).arg(kChannels)) && q.next());
+      QCOMPARE(q.value(0).toInt(), 0);
+      QVERIFY(q.exec("SELECT count(*) FROM simulations WHERE status = 'done'") && q.next());
+      done = q.value(0).toInt();
+      for (const auto& item : listItems(*p, ItemKind::Simulation)) {
+        if (item.id <= checked_up_to) continue;  // compared sample by sample in an earlier round
+        const auto info = loadSimulation(*p, item.id);
+        const auto channels = loadSimulationChannels(*p, item.id);
+        const auto wear = loadWearMaps(*p, item.id);
+        if (info.status == "done") {
+          QCOMPARE(channels.size(), std::size_t(kChannels));
+          for (int c = 0; c < kChannels; ++c) {
+            QCOMPARE(channels[c].values.size(), std::size_t(kSamples));
+            for (int k = 0; k < kSamples; ++k)
+              if (channels[c].values[k] != expected(item.id, c, k)) QFAIL("a sample of a done simulation differs");
+          }
+          QCOMPARE(wear.size(), std::size_t(1));
+          QCOMPARE(wear[0].depth_m.size(), std::size_t(kWearRows * kWearCols));
+          QCOMPARE(wear[0].depth_m.back(), 1e-9 * item.id);
+        } else {
+          QVERIFY2(info.status == "queued" || info.status == "running", qPrintable(info.status));
+          QVERIFY(channels.empty());
+          QVERIFY(wear.empty());
+        }
+      }
+      QVERIFY(q.exec("SELECT count(*) FROM simulations WHERE status != 'done'") && q.next());
+      unfinished = q.value(0).toInt();
+      done_total = done;
+      if (!listItems(*p, ItemKind::Simulation).empty()) checked_up_to = listItems(*p, ItemKind::Simulation).back().id;
+      unfinished_total = unfinished;
+    }
+    qInfo("after 12 kills: %d simulations done and whole, %d unfinished (queued/running, no result rows)", done_total,
+          unfinished_total);
+    QVERIFY(done_total > 0);
+  }
+};
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  if (argc == 3 && QByteArray(argv[1]) == "--crash-writer") return writerLoop(QString::fromLocal8Bit(argv[2]));
+  TestCrashWrite t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "test_crash_write.moc"
