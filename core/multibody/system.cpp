@@ -1,5 +1,6 @@
 #include "core/multibody/system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -173,6 +174,7 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
   rhs_.resize(m_);
   lambda_.resize(m_);
   udot_.resize(6 * nb_);
+  sbuf_.assign(static_cast<size_t>(m_) * m_, 0.0);
 
   // Redundant or conflicting joints make C M^-1 C^T singular: refuse them here, with names.
   fillKinematics(assemblyState(), kin_);
@@ -450,31 +452,77 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
   assemble(y, t, kin_, C_, &gamma_, nullptr, nullptr);
   // S = C M^-1 C^T and C M^-1 Q, summed body by body over the rows that touch
   // each body (a joint row touches at most two bodies: S is mostly sparse).
-  S_.setZero();
-  rhs_ = -gamma_;
+  // Plain loops on a row-major buffer: at this size (about 15 x 15) they beat
+  // Eigen's general kernels several times over.
+  const int m = m_;
+  double* S = sbuf_.data();
+  std::fill(S, S + m * m, 0.0);
+  for (int r = 0; r < m; ++r) rhs_(r) = -gamma_(r);
+  double Y[kMaxRowsPerBody][6];
   for (int b = 0; b < nb_; ++b) {
     const std::vector<int>& idx = rowsOfBody_[b];
     const int k = static_cast<int>(idx.size());
-    Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRowsPerBody, 6> Cb(k, 6), Yb(k, 6);
-    for (int r = 0; r < k; ++r) Cb.row(r) = C_.block<1, 6>(idx[r], 6 * b);
-    Yb.leftCols<3>() = Cb.leftCols<3>() / model_.bodies[b].mass_kg;
-    Yb.rightCols<3>() = Cb.rightCols<3>() * inertiaInv_[b];
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRowsPerBody, kMaxRowsPerBody> Sb =
-        Yb.lazyProduct(Cb.transpose());
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRowsPerBody, 1> rb = Yb.lazyProduct(Q_.segment<6>(6 * b));
+    const double invMass = 1.0 / model_.bodies[b].mass_kg;
+    const Mat3& Ji = inertiaInv_[b];
+    const double* Qb = Q_.data() + 6 * b;
     for (int r = 0; r < k; ++r) {
-      rhs_(idx[r]) += rb(r);
-      for (int c = 0; c < k; ++c) S_(idx[r], idx[c]) += Sb(r, c);
+      const int row = idx[r];
+      double c[6];
+      for (int j = 0; j < 6; ++j) c[j] = C_(row, 6 * b + j);
+      Y[r][0] = c[0] * invMass;
+      Y[r][1] = c[1] * invMass;
+      Y[r][2] = c[2] * invMass;
+      for (int j = 0; j < 3; ++j) Y[r][3 + j] = Ji(j, 0) * c[3] + Ji(j, 1) * c[4] + Ji(j, 2) * c[5];
+      double qr = 0.0;
+      for (int j = 0; j < 6; ++j) qr += Y[r][j] * Qb[j];
+      rhs_(row) += qr;
+      for (int cc = 0; cc <= r; ++cc) {
+        const int col = idx[cc];
+        double v = 0.0;
+        for (int j = 0; j < 6; ++j) v += Y[r][j] * C_(col, 6 * b + j);
+        S[row * m + col] += v;
+        if (col != row) S[col * m + row] += v;
+      }
     }
   }
-  llt_.compute(S_);
-  lambda_ = rhs_;
-  llt_.solveInPlace(lambda_);
+  // Cholesky factorisation S = L L^T in place (lower triangle), then two triangular solves.
+  for (int j = 0; j < m; ++j) {
+    double* Lj = S + j * m;
+    double d = Lj[j];
+    for (int q = 0; q < j; ++q) d -= Lj[q] * Lj[q];
+    if (!(d > 0.0))
+      throw std::runtime_error("the constraint equations became singular (a joint locked up or the state diverged)");
+    const double ljj = std::sqrt(d);
+    Lj[j] = ljj;
+    for (int i = j + 1; i < m; ++i) {
+      double* Li = S + i * m;
+      double v = Li[j];
+      for (int q = 0; q < j; ++q) v -= Li[q] * Lj[q];
+      Li[j] = v / ljj;
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    double v = rhs_(i);
+    const double* Li = S + i * m;
+    for (int q = 0; q < i; ++q) v -= Li[q] * lambda_(q);
+    lambda_(i) = v / Li[i];
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double v = lambda_(i);
+    for (int q = i + 1; q < m; ++q) v -= S[q * m + i] * lambda_(q);
+    lambda_(i) = v / S[i * m + i];
+  }
   for (int b = 0; b < nb_; ++b) {
-    Eigen::Matrix<double, 6, 1> f = Q_.segment<6>(6 * b);
-    for (int row : rowsOfBody_[b]) f -= C_.block<1, 6>(row, 6 * b).transpose() * lambda_(row);
-    udot_.segment<3>(6 * b) = f.head<3>() / model_.bodies[b].mass_kg;
-    udot_.segment<3>(6 * b + 3) = inertiaInv_[b] * f.tail<3>();
+    double f[6];
+    for (int j = 0; j < 6; ++j) f[j] = Q_(6 * b + j);
+    for (int row : rowsOfBody_[b]) {
+      const double l = lambda_(row);
+      for (int j = 0; j < 6; ++j) f[j] -= C_(row, 6 * b + j) * l;
+    }
+    const double invMass = 1.0 / model_.bodies[b].mass_kg;
+    for (int j = 0; j < 3; ++j) udot_(6 * b + j) = f[j] * invMass;
+    const Mat3& Ji = inertiaInv_[b];
+    for (int j = 0; j < 3; ++j) udot_(6 * b + 3 + j) = Ji(j, 0) * f[3] + Ji(j, 1) * f[4] + Ji(j, 2) * f[5];
   }
 
   dydt.resize(y.size());

@@ -136,7 +136,7 @@ class System {
   mutable std::vector<BodyKinematics> kin_;
   mutable Eigen::MatrixXd C_, Y_, S_;
   mutable Eigen::VectorXd gamma_, Q_, rhs_, lambda_, udot_;
-  mutable Eigen::LLT<Eigen::MatrixXd> llt_;  // C M^-1 C^T is symmetric positive definite (joints not redundant)
+  mutable std::vector<double> sbuf_;  // C M^-1 C^T, row-major, factorised in place (SPD: joints not redundant)
 };
 
 }  // namespace jw::mb
