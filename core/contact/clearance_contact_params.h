@@ -40,6 +40,10 @@ struct ClearanceContactParams {
   double impact_velocity_floor_mps = 1e-3;
   FrictionParams friction;
   double wear_coefficient_m2_per_N = 0.0;  // k = K_W / H of Archard's law
+  // Wear prediction (core/wear): the cycle jump's tolerance on the relative change
+  // of the maximum depth against two half jumps, and the shell mesh size (nodes).
+  double wear_jump_tolerance = 0.01;
+  int wear_mesh_nodes = 393216;  // a cubed sphere of 6 x 256^2 cells: about 0.06 mm spacing at R2 = 10.25 mm
 
   double socketRadius_m() const { return ball_radius_m + radial_clearance_m; }  // R2
 };

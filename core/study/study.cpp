@@ -191,8 +191,13 @@ mb::ClearanceJoint readClearanceJoint(const mb::Model& model, const Node& mats, 
   }
   if (j.has("wear")) {
     Node w = j.child("wear");
-    w.allowOnly({"coefficient_m2_per_N"});
+    w.allowOnly({"coefficient_m2_per_N", "jump_tolerance", "mesh_nodes"});
     p.wear_coefficient_m2_per_N = w.nonNegative("coefficient_m2_per_N", 0.0);
+    p.wear_jump_tolerance = w.positive("jump_tolerance", p.wear_jump_tolerance);
+    if (!(p.wear_jump_tolerance < 1.0)) fail(w.sub("jump_tolerance"), "must be below 1 (a relative change)");
+    p.wear_mesh_nodes = w.integer("mesh_nodes", p.wear_mesh_nodes);
+    if (p.wear_mesh_nodes < 600 || p.wear_mesh_nodes > 20'000'000)
+      fail(w.sub("mesh_nodes"), "must be between 600 and 20000000");
   }
   return cj;
 }
