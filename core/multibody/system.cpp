@@ -395,8 +395,15 @@ void System::contactForces(const ClearanceRuntime& cr, const std::vector<BodyKin
   }
   if (delta <= 0.0) return;
 
-  const double Fel = cr.law.elasticForce_N(delta);
-  const double Fn = cr.law.force_N(delta, ddelta, cr.impact_velocity_mps);
+  double Fel, Fn;
+  if (cr.shell_force) {  // worn foundation shell: the pressure integral over the shell mesh
+    Fel = std::max(0.0, cr.shell_force(cr.socket >= 0 ? Vec3(ks.R_WB.transpose() * e) : e));
+    const double v0 = std::max(cr.impact_velocity_mps, cr.params.impact_velocity_floor_mps);
+    Fn = std::max(0.0, Fel * (1.0 + cr.law.dampingFactor() * ddelta / v0));
+  } else {
+    Fel = cr.law.elasticForce_N(delta);
+    Fn = cr.law.force_N(delta, ddelta, cr.impact_velocity_mps);
+  }
   const Vec3 pc = Pb + (cr.params.ball_radius_m * contactRadiusFactor_) * n;
   const Vec3 vrel = (kb.v_W + kb.w_W.cross(pc - kb.r_W)) - (ks.v_W + ks.w_W.cross(pc - ks.r_W));
   const Vec3 vt = vrel - n.dot(vrel) * n;

@@ -48,6 +48,10 @@ struct ContactSample {
 
 // A hook for a worn shell: extra clearance (m) in direction n_S of the socket frame.
 using ShellClearanceFn = std::function<double(const Vec3& n_S)>;
+// A hook for a worn elastic-foundation shell: the elastic normal force (N) for the
+// ball-centre offset e_S (socket frame), integrated over the worn shell; when set it
+// replaces the contact law's closed form (damping still multiplies it).
+using ShellElasticForceFn = std::function<double(const Vec3& e_S_m)>;
 
 class System {
  public:
@@ -93,6 +97,7 @@ class System {
   void setImpactVelocity(int k, double v0_mps) const { clearances_[k].impact_velocity_mps = v0_mps; }
   double impactVelocity(int k) const { return clearances_[k].impact_velocity_mps; }
   void setShellClearance(int k, ShellClearanceFn fn) { clearances_[k].extra_clearance = std::move(fn); }
+  void setShellElasticForce(int k, ShellElasticForceFn fn) { clearances_[k].shell_force = std::move(fn); }
 
   // Driver constraint row (for the driver torque) and the reaction multipliers.
   BodyKinematics kinematics(const State& y, int b) const;
@@ -111,6 +116,7 @@ class System {
     contact::NormalContactLaw law;
     mutable double impact_velocity_mps = 0.0;
     ShellClearanceFn extra_clearance;
+    ShellElasticForceFn shell_force;
   };
 
   void fillKinematics(const State& y, std::vector<BodyKinematics>& k) const;
