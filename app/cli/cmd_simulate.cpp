@@ -16,13 +16,21 @@ void writeRunCsv(const sim::RunResult& r, const std::string& path) {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error(path + ": cannot write the output file");
     out << "time_s,crank_angle_deg,slider_x_m,slider_v_mps,slider_a_mps2,contact_force_N,penetration_m,contact_state,"
-           "friction_force_N,e_x_m,e_y_m,e_z_m\n";
+           "friction_force_N,e_x_m,e_y_m,e_z_m";
+    const bool sensor = !r.sensor_a_mps2.empty(), guide = !r.guide_friction_N.empty();
+    if (sensor) out << ",sensor_a_mps2";
+    if (guide) out << ",guide_friction_N";
+    out << '\n';
     out << std::setprecision(12);
-    for (size_t i = 0; i < r.time_s.size(); ++i)
+    for (size_t i = 0; i < r.time_s.size(); ++i) {
       out << r.time_s[i] << ',' << r.crank_angle_deg[i] << ',' << r.slider_x_m[i] << ',' << r.slider_v_mps[i] << ','
           << r.slider_a_mps2[i] << ',' << r.contact_force_N[i] << ',' << r.penetration_m[i] << ','
           << r.contact_state[i] << ',' << r.friction_force_N[i] << ',' << r.e_x_m[i] << ',' << r.e_y_m[i] << ','
-          << r.e_z_m[i] << '\n';
+          << r.e_z_m[i];
+      if (sensor) out << ',' << r.sensor_a_mps2[i];
+      if (guide) out << ',' << r.guide_friction_N[i];
+      out << '\n';
+    }
     out.flush();
     if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
   }

@@ -73,6 +73,12 @@ Integrator::Integrator(const System& system, const IntegratorSettings& settings)
     rtolWeight_[system.phaseOffset()] = 0.0;
   }
   for (int w = 0; w < kWorkCount; ++w) atol_[system.workOffset() + w] = 1e300;  // passive quadratures
+  if (system.hasResonantSensor()) {
+    // The sensor signal in m/s^2 and its rate: resolved to rtol * 0.01 m/s^2 (a few ug).
+    const double wn = 2.0 * 3.141592653589793 * system.model().sensor->natural_frequency_hz;
+    atol_[system.sensorOffset()] = rtol * 1e-2;
+    atol_[system.sensorOffset() + 1] = rtol * 1e-2 * wn;
+  }
 }
 
 void Integrator::initialiseContactStates(const State& y) {

@@ -32,6 +32,16 @@ struct Body {
 
 enum class JointType { Revolute, Spherical, Universal, Prismatic, Fixed };
 
+// Friction in a prismatic guide (the guide_friction effect): Coulomb friction
+// through the joint's normal reaction (the magnitude of its lateral constraint
+// force) with the Ambrosio velocity blend, plus viscous friction.
+struct GuideFriction {
+  double coulomb_coefficient = 0.0;
+  double viscous_Nspm = 0.0;
+  double stick_velocity_mps = 1e-4;
+  double slip_velocity_mps = 1e-3;
+};
+
 struct Joint {
   std::string name;
   JointType type = JointType::Spherical;
@@ -40,6 +50,34 @@ struct Joint {
   Vec3 p_joint_W = Vec3::Zero();  // joint point at assembly
   Vec3 axis_W = Vec3::UnitX();    // revolute / prismatic axis; universal: axis fixed in body i
   Vec3 axis_j_W = Vec3::UnitY();  // universal: axis fixed in body j (perpendicular to axis_W)
+  std::optional<GuideFriction> friction;  // prismatic joints only
+};
+
+// The ground itself vibrates (the base_vibration effect): a translation with
+// acceleration a(t) = A sin(2 pi f t + phase) along axis. Simulated in the
+// ground frame, where it adds the inertial force -m a(t) to every body.
+struct BaseMotion {
+  Vec3 axis_W = Vec3::UnitX();
+  double frequency_hz = 0.0;
+  double acceleration_amplitude_mps2 = 0.0;
+  double phase_rad = 0.0;
+  Vec3 acceleration_W(double t) const;
+};
+
+// The accelerometer: what the rig records. It senses the absolute acceleration
+// of its body's centre of mass along its axis (tilted axes pick up other
+// components: the sensor_misalignment effect), optionally gravity (a DC
+// accelerometer senses specific force a - g), plus an offset, optionally
+// through a second-order resonance of the sensor or its mount
+// (sensor_resonance): s'' + 2 zeta wn s' + wn^2 s = wn^2 raw.
+struct Sensor {
+  int body = kGround;
+  Vec3 axis_B = Vec3::UnitX();
+  double offset_mps2 = 0.0;
+  bool measures_gravity = false;
+  bool resonant = false;
+  double natural_frequency_hz = 0.0;
+  double damping_ratio = 0.0;
 };
 
 // A rotational driver on a revolute joint: the angle of body_j relative to
@@ -85,6 +123,8 @@ struct Model {
   std::vector<ClearanceJoint> clearance_joints;
   std::vector<AppliedLoad> loads;
   std::optional<Driver> driver;
+  std::optional<BaseMotion> base_motion;
+  std::optional<Sensor> sensor;
   Vec3 gravity_W_mps2 = Vec3(0.0, 0.0, -9.81);
 
   int bodyIndex(const std::string& name) const;  // kGround for "ground", -2 if unknown

@@ -78,6 +78,8 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
     checkBody(jt.body_i, "joint '" + jt.name + "'");
     checkBody(jt.body_j, "joint '" + jt.name + "'");
     if (jt.body_i == jt.body_j) throw std::invalid_argument("joint '" + jt.name + "' connects a body to itself");
+    if (jt.friction && jt.type != JointType::Prismatic)
+      throw std::invalid_argument("joint '" + jt.name + "': friction is modelled on prismatic joints only");
     const Vec3 a = jt.axis_W.normalized();
     const Vec3 f = math::anyPerpendicular(a), g = a.cross(f);
     switch (jt.type) {
@@ -99,6 +101,18 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
         addDot1(jt.body_i, jt.body_j, a, f);  // axis of i stays perpendicular to f and g of j: parallel axes
         addDot1(jt.body_i, jt.body_j, a, g);
         addDot1(jt.body_i, jt.body_j, f, g);  // no rotation about the axis
+        if (jt.friction) {
+          int row = 0;
+          for (const Primitive& p : prims_) row += p.rows();
+          GuideRuntime gr;
+          gr.body_i = jt.body_i;
+          gr.body_j = jt.body_j;
+          gr.axis_i_B = toBody(bodyPtr(jt.body_i), a);
+          gr.rows[0] = row;
+          gr.rows[1] = row + 1;
+          gr.friction = *jt.friction;
+          guides_.push_back(gr);
+        }
         addDot2(jt.body_i, jt.body_j, f, jt.p_joint_W);  // the point of j stays on the axis line of i
         addDot2(jt.body_i, jt.body_j, g, jt.p_joint_W);
         break;
@@ -175,6 +189,14 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
   lambda_.resize(m_);
   udot_.resize(6 * nb_);
   sbuf_.assign(static_cast<size_t>(m_) * m_, 0.0);
+  ybuf_.assign(static_cast<size_t>(2 * m_) * 6, 0.0);
+  Qf_.resize(6 * nb_);
+  if (model_.sensor) {
+    checkBody(model_.sensor->body, "the sensor");
+    if (model_.sensor->body < 0) throw std::invalid_argument("the sensor must sit on a body, not on the ground");
+    if (model_.sensor->resonant && !(model_.sensor->natural_frequency_hz > 0.0 && model_.sensor->damping_ratio > 0.0))
+      throw std::invalid_argument("the sensor resonance needs a positive natural frequency and damping ratio");
+  }
 
   // Redundant or conflicting joints make C M^-1 C^T singular: refuse them here, with names.
   fillKinematics(assemblyState(), kin_);
@@ -436,13 +458,22 @@ void System::operator()(const State& y, State& dydt, double t) const { evaluate(
 
 void System::evaluate(const State& y, State& dydt, double t, std::vector<ContactSample>* contacts) const {
   fillKinematics(y, kin_);
-  double powers[kWorkCount] = {0, 0, 0, 0, 0};
+  double powers[kWorkCount] = {};
   Q_.setZero();
   for (int b = 0; b < nb_; ++b) {
     const Body& bd = model_.bodies[b];
     Q_.segment<3>(6 * b) = bd.mass_kg * model_.gravity_W_mps2;
     const Vec3& w = kin_[b].w_B;
     Q_.segment<3>(6 * b + 3) = -w.cross(inertia_[b] * w);
+  }
+  if (model_.base_motion) {
+    // In the vibrating ground frame every body feels the inertial force -m a_base(t).
+    const Vec3 aBase = model_.base_motion->acceleration_W(t);
+    for (int b = 0; b < nb_; ++b) {
+      const Vec3 f = -model_.bodies[b].mass_kg * aBase;
+      Q_.segment<3>(6 * b) += f;
+      powers[kWorkApplied] += f.dot(kin_[b].v_W);
+    }
   }
   for (const AppliedLoad& L : model_.loads) {
     if (L.body < 0) continue;
@@ -457,42 +488,39 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
     contactForces(clearances_[c], kin_, Q_, powers, contacts ? &(*contacts)[c] : nullptr);
 
   assemble(y, t, kin_, C_, &gamma_, nullptr, nullptr);
-  // S = C M^-1 C^T and C M^-1 Q, summed body by body over the rows that touch
-  // each body (a joint row touches at most two bodies: S is mostly sparse).
-  // Plain loops on a row-major buffer: at this size (about 15 x 15) they beat
-  // Eigen's general kernels several times over.
+  // S = C M^-1 C^T, summed body by body over the rows that touch each body (a
+  // joint row touches at most two bodies: S is mostly sparse). Plain loops on
+  // row-major buffers: at this size (about 15 x 15) they beat Eigen's general
+  // kernels several times over.
   const int m = m_;
   double* S = sbuf_.data();
   std::fill(S, S + m * m, 0.0);
-  for (int r = 0; r < m; ++r) rhs_(r) = -gamma_(r);
-  double Y[kMaxRowsPerBody][6];
-  for (int b = 0; b < nb_; ++b) {
-    const std::vector<int>& idx = rowsOfBody_[b];
-    const int k = static_cast<int>(idx.size());
-    const double invMass = 1.0 / model_.bodies[b].mass_kg;
-    const Mat3& Ji = inertiaInv_[b];
-    const double* Qb = Q_.data() + 6 * b;
-    for (int r = 0; r < k; ++r) {
-      const int row = idx[r];
-      double c[6];
-      for (int j = 0; j < 6; ++j) c[j] = C_(row, 6 * b + j);
-      Y[r][0] = c[0] * invMass;
-      Y[r][1] = c[1] * invMass;
-      Y[r][2] = c[2] * invMass;
-      for (int j = 0; j < 3; ++j) Y[r][3 + j] = Ji(j, 0) * c[3] + Ji(j, 1) * c[4] + Ji(j, 2) * c[5];
-      double qr = 0.0;
-      for (int j = 0; j < 6; ++j) qr += Y[r][j] * Qb[j];
-      rhs_(row) += qr;
-      for (int cc = 0; cc <= r; ++cc) {
-        const int col = idx[cc];
-        double v = 0.0;
-        for (int j = 0; j < 6; ++j) v += Y[r][j] * C_(col, 6 * b + j);
-        S[row * m + col] += v;
-        if (col != row) S[col * m + row] += v;
+  {
+    double* Y = ybuf_.data();
+    for (int b = 0; b < nb_; ++b) {
+      const std::vector<int>& idx = rowsOfBody_[b];
+      const int k = static_cast<int>(idx.size());
+      const double invMass = 1.0 / model_.bodies[b].mass_kg;
+      const Mat3& Ji = inertiaInv_[b];
+      for (int r = 0; r < k; ++r, Y += 6) {
+        const int row = idx[r];
+        double c[6];
+        for (int j = 0; j < 6; ++j) c[j] = C_(row, 6 * b + j);
+        Y[0] = c[0] * invMass;
+        Y[1] = c[1] * invMass;
+        Y[2] = c[2] * invMass;
+        for (int j = 0; j < 3; ++j) Y[3 + j] = Ji(j, 0) * c[3] + Ji(j, 1) * c[4] + Ji(j, 2) * c[5];
+        for (int cc = 0; cc <= r; ++cc) {
+          const int col = idx[cc];
+          double v = 0.0;
+          for (int j = 0; j < 6; ++j) v += Y[j] * C_(col, 6 * b + j);
+          S[row * m + col] += v;
+          if (col != row) S[col * m + row] += v;
+        }
       }
     }
   }
-  // Cholesky factorisation S = L L^T in place (lower triangle), then two triangular solves.
+  // Cholesky factorisation S = L L^T in place (lower triangle).
   for (int j = 0; j < m; ++j) {
     double* Lj = S + j * m;
     double d = Lj[j];
@@ -508,20 +536,25 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
       Li[j] = v / ljj;
     }
   }
-  for (int i = 0; i < m; ++i) {
-    double v = rhs_(i);
-    const double* Li = S + i * m;
-    for (int q = 0; q < i; ++q) v -= Li[q] * lambda_(q);
-    lambda_(i) = v / Li[i];
-  }
-  for (int i = m - 1; i >= 0; --i) {
-    double v = lambda_(i);
-    for (int q = i + 1; q < m; ++q) v -= S[q * m + i] * lambda_(q);
-    lambda_(i) = v / S[i * m + i];
+  if (guides_.empty()) {
+    solveMultipliers(Q_);
+    Qf_ = Q_;
+  } else {
+    // Guide friction depends on the normal reaction, which depends on the
+    // friction: a fixed point, solved by iteration on the factorised S.
+    solveMultipliers(Q_);
+    for (int it = 0; it < 30; ++it) {
+      Qf_ = Q_;
+      const double change = addGuideFriction(Qf_, nullptr);
+      solveMultipliers(Qf_);
+      if (change < 1e-12 && it > 0) break;
+    }
+    Qf_ = Q_;
+    addGuideFriction(Qf_, &powers[kWorkGuideFriction]);
   }
   for (int b = 0; b < nb_; ++b) {
     double f[6];
-    for (int j = 0; j < 6; ++j) f[j] = Q_(6 * b + j);
+    for (int j = 0; j < 6; ++j) f[j] = Qf_(6 * b + j);
     for (int row : rowsOfBody_[b]) {
       const double l = lambda_(row);
       for (int j = 0; j < 6; ++j) f[j] -= C_(row, 6 * b + j) * l;
@@ -557,6 +590,97 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
     powers[kWorkDriver] = -lambda_(driverRow_) * speed;
   }
   for (int w = 0; w < kWorkCount; ++w) dydt[workOffset() + w] = powers[w];
+  if (hasResonantSensor()) {
+    const Sensor& sn = *model_.sensor;
+    const double wn = 2.0 * std::numbers::pi * sn.natural_frequency_hz;
+    const double s0 = y[sensorOffset()], s1 = y[sensorOffset() + 1];
+    dydt[sensorOffset()] = s1;
+    dydt[sensorOffset() + 1] = wn * wn * (sensorRaw_mps2(kin_, udot_, t) - s0) - 2.0 * sn.damping_ratio * wn * s1;
+  }
+}
+
+void System::solveMultipliers(const Eigen::VectorXd& Q) const {
+  const int m = m_;
+  const double* S = sbuf_.data();
+  for (int r = 0; r < m; ++r) rhs_(r) = -gamma_(r);
+  const double* Y = ybuf_.data();
+  for (int b = 0; b < nb_; ++b) {
+    const double* Qb = Q.data() + 6 * b;
+    for (int row : rowsOfBody_[b]) {
+      double v = 0.0;
+      for (int j = 0; j < 6; ++j) v += Y[j] * Qb[j];
+      rhs_(row) += v;
+      Y += 6;
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    double v = rhs_(i);
+    const double* Li = S + i * m;
+    for (int q = 0; q < i; ++q) v -= Li[q] * lambda_(q);
+    lambda_(i) = v / Li[i];
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double v = lambda_(i);
+    for (int q = i + 1; q < m; ++q) v -= S[q * m + i] * lambda_(q);
+    lambda_(i) = v / S[i * m + i];
+  }
+}
+
+double System::addGuideFriction(Eigen::VectorXd& Q, double* power) const {
+  double change = 0.0;
+  static const BodyKinematics groundKin{};
+  for (const GuideRuntime& g : guides_) {
+    const BodyKinematics& ki = g.body_i >= 0 ? kin_[g.body_i] : groundKin;
+    const BodyKinematics& kj = g.body_j >= 0 ? kin_[g.body_j] : groundKin;
+    const Vec3 axis = g.body_i >= 0 ? Vec3(ki.R_WB * g.axis_i_B) : g.axis_i_B;
+    // The lateral reaction on body j: minus the translational Jacobian rows (the dot-2 axes) times lambda.
+    Vec3 lateral = Vec3::Zero();
+    for (int r : g.rows) {
+      if (g.body_j >= 0) lateral -= C_.block<1, 3>(r, 6 * g.body_j).transpose() * lambda_(r);
+      else lateral += C_.block<1, 3>(r, 6 * g.body_i).transpose() * lambda_(r);
+    }
+    const double N = (lateral - lateral.dot(axis) * axis).norm();
+    change = std::max(change, std::abs(N - g.last_normal_N) / (1.0 + N));
+    g.last_normal_N = N;
+    const double v = axis.dot(kj.v_W - ki.v_W);
+    const double speed = std::abs(v);
+    const double cd = speed <= g.friction.stick_velocity_mps ? 0.0
+                      : contact::ambrosioBlend(speed, g.friction.stick_velocity_mps, g.friction.slip_velocity_mps);
+    const double F = -(g.friction.coulomb_coefficient * N * cd * (v > 0 ? 1.0 : -1.0) + g.friction.viscous_Nspm * v);
+    g.last_force_N = F;
+    if (g.body_j >= 0) Q.segment<3>(6 * g.body_j) += F * axis;
+    if (g.body_i >= 0) Q.segment<3>(6 * g.body_i) -= F * axis;
+    if (power) *power += F * v;
+  }
+  return change;
+}
+
+double System::sensorRaw_mps2(const std::vector<BodyKinematics>& k, const Eigen::VectorXd& udot, double t) const {
+  const Sensor& sn = *model_.sensor;
+  Vec3 a = udot.segment<3>(6 * sn.body);
+  if (model_.base_motion) a += model_.base_motion->acceleration_W(t);  // absolute acceleration
+  if (sn.measures_gravity) a -= model_.gravity_W_mps2;                   // specific force
+  return a.dot(k[sn.body].R_WB * sn.axis_B) + sn.offset_mps2;
+}
+
+double System::sensorSignal_mps2(const State& y, const State& dydt, double t) const {
+  if (!model_.sensor) return 0.0;
+  if (hasResonantSensor()) return y[sensorOffset()];
+  return sensorInput_mps2(y, dydt, t);
+}
+
+double System::sensorInput_mps2(const State& y, const State& dydt, double t) const {
+  if (!model_.sensor) return 0.0;
+  std::vector<BodyKinematics> k(nb_);
+  fillKinematics(y, k);
+  Eigen::VectorXd ud(6 * nb_);
+  for (int b = 0; b < nb_; ++b)
+    for (int j = 0; j < 6; ++j) ud(6 * b + j) = dydt[uOffset(b) + j];
+  return sensorRaw_mps2(k, ud, t);
+}
+
+Vec3 BaseMotion::acceleration_W(double t) const {
+  return acceleration_amplitude_mps2 * std::sin(2.0 * std::numbers::pi * frequency_hz * t + phase_rad) * axis_W.normalized();
 }
 
 Eigen::VectorXd System::multipliers(const State& y, double t) const {

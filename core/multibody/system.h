@@ -28,7 +28,8 @@ namespace jw::mb {
 using State = std::vector<double>;
 
 // The work integrals carried in the state so the energy balance can be closed.
-enum WorkIndex { kWorkDriver = 0, kWorkElastic, kWorkDamping, kWorkFriction, kWorkApplied, kWorkCount };
+// kWorkApplied includes the inertial forces of a vibrating base.
+enum WorkIndex { kWorkDriver = 0, kWorkElastic, kWorkDamping, kWorkFriction, kWorkGuideFriction, kWorkApplied, kWorkCount };
 
 // What a clearance joint does at one instant (for outputs and events).
 struct ContactSample {
@@ -60,7 +61,9 @@ class System {
   const Model& model() const { return model_; }
   int bodyCount() const { return nb_; }
   int constraintCount() const { return m_; }
-  int stateSize() const { return workOffset() + kWorkCount; }
+  int stateSize() const { return sensorOffset() + (hasResonantSensor() ? 2 : 0); }
+  int sensorOffset() const { return workOffset() + kWorkCount; }  // sensor filter states s, ds/dt
+  bool hasResonantSensor() const { return model_.sensor && model_.sensor->resonant; }
   int qOffset(int b) const { return 7 * b; }
   int uOffset(int b) const { return 7 * nb_ + 6 * b; }
   int phaseOffset() const { return 13 * nb_; }  // only meaningful with a driver
@@ -99,6 +102,15 @@ class System {
   void setShellClearance(int k, ShellClearanceFn fn) { clearances_[k].extra_clearance = std::move(fn); }
   void setShellElasticForce(int k, ShellElasticForceFn fn) { clearances_[k].shell_force = std::move(fn); }
 
+  // The accelerometer's signal at a state whose derivative dydt was just evaluated (m/s^2).
+  double sensorSignal_mps2(const State& y, const State& dydt, double t) const;
+  // What the sensor element receives (before its resonance), m/s^2.
+  double sensorInput_mps2(const State& y, const State& dydt, double t) const;
+  // Guide friction force along the axis on each prismatic joint with friction, last evaluation (N).
+  double guideFrictionForce_N(int g) const { return guides_[g].last_force_N; }
+  double guideNormalForce_N(int g) const { return guides_[g].last_normal_N; }
+  int guideCount() const { return static_cast<int>(guides_.size()); }
+
   // Driver constraint row (for the driver torque) and the reaction multipliers.
   BodyKinematics kinematics(const State& y, int b) const;
   Eigen::VectorXd multipliers(const State& y, double t) const;
@@ -119,7 +131,19 @@ class System {
     ShellElasticForceFn shell_force;
   };
 
+  struct GuideRuntime {
+    int body_i = -1, body_j = -1;
+    Vec3 axis_i_B = Vec3::UnitX();
+    int rows[2] = {0, 0};  // the two dot-2 rows: their multipliers carry the lateral reaction
+    GuideFriction friction;
+    mutable double last_force_N = 0.0, last_normal_N = 0.0;
+  };
+
   void fillKinematics(const State& y, std::vector<BodyKinematics>& k) const;
+  double sensorRaw_mps2(const std::vector<BodyKinematics>& k, const Eigen::VectorXd& udot, double t) const;
+  void solveMultipliers(const Eigen::VectorXd& Q) const;  // lambda_ from the factorised S and rhs of Q
+  // Adds guide friction forces for normal reactions taken from lambda_; returns the largest normal force change.
+  double addGuideFriction(Eigen::VectorXd& Q, double* power) const;
   // Jacobian C (m x 6n), velocity right-hand side nu, gamma; optionally position errors.
   void assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd& C,
                 Eigen::VectorXd* gamma, Eigen::VectorXd* nu, Eigen::VectorXd* phi) const;
@@ -135,6 +159,7 @@ class System {
   std::vector<std::vector<int>> rowsOfBody_;  // constraint rows that involve each body
   int driverRow_ = -1;
   std::vector<ClearanceRuntime> clearances_;
+  std::vector<GuideRuntime> guides_;
   std::vector<Mat3> inertia_, inertiaInv_;
   double contactRadiusFactor_ = 1.0;
 
@@ -142,6 +167,8 @@ class System {
   mutable std::vector<BodyKinematics> kin_;
   mutable Eigen::MatrixXd C_, Y_, S_;
   mutable Eigen::VectorXd gamma_, Q_, rhs_, lambda_, udot_;
+  mutable std::vector<double> ybuf_;  // rows of C M^-1, per body, 6 values each
+  mutable Eigen::VectorXd Qf_;
   mutable std::vector<double> sbuf_;  // C M^-1 C^T, row-major, factorised in place (SPD: joints not redundant)
 };
 

@@ -14,6 +14,12 @@ mb::State consistentInitialState(const study::Study& st, const mb::System& sys) 
   mb::State y = ideal.assemblyState();
   ideal.project(y, 1e-14);
   if (y.size() != static_cast<size_t>(sys.stateSize())) throw std::logic_error("state layouts differ");
+  if (sys.hasResonantSensor()) {
+    // Start the sensor at rest on its input, so it adds no start-up transient of its own.
+    mb::State dydt(y.size());
+    sys.evaluate(y, dydt, 0.0, nullptr);
+    y[sys.sensorOffset()] = sys.sensorInput_mps2(y, dydt, 0.0);
+  }
   return y;
 }
 
@@ -60,6 +66,8 @@ RunResult runStudy(const study::Study& st, const RunOptions& opt) {
       const double* a = &dydt[sys.uOffset(slider)];
       res.slider_a_mps2.push_back(axis.dot(math::Vec3(a[0], a[1], a[2])));
     }
+    if (st.model.sensor) res.sensor_a_mps2.push_back(sys.sensorSignal_mps2(ys, dydt, t));
+    if (sys.guideCount() > 0) res.guide_friction_N.push_back(sys.guideFrictionForce_N(0));
     const mb::ContactSample* c = contacts.empty() ? nullptr : &contacts[0];
     res.contact_force_N.push_back(c ? c->normal_force_N : 0.0);
     res.penetration_m.push_back(c ? c->penetration_m : 0.0);
@@ -70,6 +78,7 @@ RunResult runStudy(const study::Study& st, const RunOptions& opt) {
     bool onset = false;
     for (; eventsSeen < integ.events().size(); ++eventsSeen) onset = onset || integ.events()[eventsSeen].onset;
     res.contact_state.push_back(!c ? 2 : (onset ? 1 : (c->in_contact ? 2 : 0)));
+    if (opt.sample) opt.sample(res);
   };
 
   auto progress = [&](double t) { return !opt.progress || opt.progress(t / tEnd); };

@@ -16,6 +16,10 @@ struct RunOptions {
   std::optional<double> sample_rate_hz;
   // Progress in [0, 1]; return false to cancel (the run stops within one step).
   std::function<bool(double fraction)> progress;
+  // Called on the run's thread after each recorded output sample with the result
+  // so far (each vector one entry longer than at the previous call); for live
+  // views. Keep it cheap: it runs inside the integration loop.
+  std::function<void(const RunResult& partial)> sample;
   // Contact point on the ball at rho = factor * R1 along n (1: the ball surface).
   double contact_radius_factor = 1.0;
 };

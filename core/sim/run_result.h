@@ -29,6 +29,8 @@ struct RunResult {
   std::vector<double> contact_force_N, penetration_m, friction_force_N;
   std::vector<double> e_x_m, e_y_m, e_z_m;  // ball centre minus socket centre, world frame
   std::vector<int> contact_state;            // 0 free flight, 1 onset within the sample interval, 2 contact
+  std::vector<double> sensor_a_mps2;         // the accelerometer's signal, when the study defines a sensor
+  std::vector<double> guide_friction_N;      // friction force in the first prismatic guide with friction
 
   mb::IntegrationStats stats;
   std::vector<mb::ContactEvent> events;

@@ -267,7 +267,7 @@ Study buildStudy(const json& doc, std::optional<int> scheme) {
   st.resolved = resolved;
   Node root(st.resolved, "");
   root.allowOnly({"format", "format_version", "name", "gravity_mps2", "materials", "bodies", "joints", "driver",
-                  "loads", "outputs", "solver"});
+                  "loads", "outputs", "solver", "sensor", "base_motion"});
   st.name = root.string("name", "unnamed study");
   mb::Model& model = st.model;
   model.gravity_W_mps2 = root.vec3("gravity_mps2", Vec3(0, 0, -9.81));
@@ -327,13 +327,26 @@ Study buildStudy(const json& doc, std::optional<int> scheme) {
     else if (type == "prismatic") jt.type = mb::JointType::Prismatic;
     else if (type == "fixed") jt.type = mb::JointType::Fixed;
     else fail(j.sub("type"), "unknown joint type '" + type + "' (revolute, spherical, universal, prismatic, fixed, clearance_spherical)");
-    j.allowOnly({"type", "body_i", "body_j", "point_m", "axis", "axis_j"});
+    j.allowOnly({"type", "body_i", "body_j", "point_m", "axis", "axis_j", "friction"});
     jt.body_i = bodyRef(model, j, "body_i");
     jt.body_j = bodyRef(model, j, "body_j");
     if (jt.body_i == jt.body_j) fail(j.sub("body_j"), "must differ from body_i");
     jt.p_joint_W = j.vec3("point_m");
     if (jt.type == mb::JointType::Revolute || jt.type == mb::JointType::Prismatic || jt.type == mb::JointType::Universal)
       jt.axis_W = j.direction("axis");
+    if (j.has("friction")) {
+      if (jt.type != mb::JointType::Prismatic) fail(j.sub("friction"), "friction is modelled on prismatic joints only");
+      Node f = j.child("friction");
+      f.allowOnly({"coulomb_coefficient", "viscous_Nspm", "stick_velocity_mps", "slip_velocity_mps"});
+      mb::GuideFriction gf;
+      gf.coulomb_coefficient = f.nonNegative("coulomb_coefficient", 0.0);
+      if (gf.coulomb_coefficient > 2.0) fail(f.sub("coulomb_coefficient"), "must not exceed 2");
+      gf.viscous_Nspm = f.nonNegative("viscous_Nspm", 0.0);
+      gf.stick_velocity_mps = f.nonNegative("stick_velocity_mps", 1e-4);
+      gf.slip_velocity_mps = f.positive("slip_velocity_mps", 1e-3);
+      if (!(gf.slip_velocity_mps > gf.stick_velocity_mps)) fail(f.sub("slip_velocity_mps"), "must exceed stick_velocity_mps");
+      jt.friction = gf;
+    }
     if (jt.type == mb::JointType::Universal) {
       jt.axis_j_W = j.direction("axis_j");
       if (std::abs(jt.axis_W.dot(jt.axis_j_W)) > 1e-9) fail(j.sub("axis_j"), "must be perpendicular to axis");
@@ -404,6 +417,48 @@ Study buildStudy(const json& doc, std::optional<int> scheme) {
     }
   }
 
+  if (root.has("base_motion")) {
+    Node b = root.child("base_motion");
+    b.allowOnly({"axis", "frequency_hz", "acceleration_amplitude_mps2", "phase_deg"});
+    mb::BaseMotion bm;
+    bm.axis_W = b.direction("axis");
+    bm.frequency_hz = b.positive("frequency_hz");
+    bm.acceleration_amplitude_mps2 = b.nonNegative("acceleration_amplitude_mps2", 0.0);
+    bm.phase_rad = b.number("phase_deg", 0.0) * kDeg;
+    model.base_motion = bm;
+  }
+  if (root.has("sensor")) {
+    Node s = root.child("sensor");
+    s.allowOnly({"body", "axis", "tilt_deg", "offset_mps2", "measures_gravity", "resonance"});
+    mb::Sensor sn;
+    sn.body = bodyRef(model, s, "body");
+    if (sn.body < 0) fail(s.sub("body"), "the sensor must sit on a body, not on the ground");
+    const Vec3 axisW = s.has("axis") ? s.direction("axis") : Vec3::UnitX();
+    // Tilt of the sensor axis: rotations about the body's y then z axes (pitch, yaw), degrees.
+    Vec3 tilt = Vec3::Zero();
+    if (s.has("tilt_deg")) {
+      const json& t = s.child("tilt_deg").raw();
+      if (!t.is_array() || t.size() != 2 || !t[0].is_number() || !t[1].is_number())
+        fail(s.sub("tilt_deg"), "must be [pitch_deg, yaw_deg]");
+      tilt = Vec3(0.0, t[0].get<double>(), t[1].get<double>());
+      if (std::abs(tilt.y()) > 45.0 || std::abs(tilt.z()) > 45.0) fail(s.sub("tilt_deg"), "tilts beyond 45 degrees are not a misalignment");
+    }
+    const mb::Body& body = model.bodies[sn.body];
+    const Vec3 axisB = body.R_WB.transpose() * axisW;
+    sn.axis_B = (Eigen::AngleAxisd(tilt.z() * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(tilt.y() * kDeg, Vec3::UnitY()) *
+                 axisB).normalized();
+    sn.offset_mps2 = s.number("offset_mps2", 0.0);
+    sn.measures_gravity = s.boolean("measures_gravity", false);
+    if (s.has("resonance")) {
+      Node r = s.child("resonance");
+      r.allowOnly({"natural_frequency_hz", "damping_ratio"});
+      sn.resonant = true;
+      sn.natural_frequency_hz = r.positive("natural_frequency_hz");
+      sn.damping_ratio = r.positive("damping_ratio");
+      if (sn.damping_ratio > 10.0) fail(r.sub("damping_ratio"), "must not exceed 10");
+    }
+    model.sensor = sn;
+  }
   if (root.has("outputs")) {
     Node o = root.child("outputs");
     o.allowOnly({"slider_body", "slider_axis", "crank_body", "sample_rate_hz"});
