@@ -76,7 +76,7 @@ BandDeviation bandDeviationAtClearance(double clearance_m) {
   const auto bs = crankHarmonicBand(r.slider_a_mps2), bi = crankHarmonicBand(ideal);
   std::vector<double> d(bs.size());
   for (size_t i = 0; i < d.size(); ++i) d[i] = bs[i] - bi[i];
-  qInfo("clearance %.0e m: band deviation %.4g m/s^2 RMS of %.4g (%.4f %%), raw deviation %.4g m/s^2 RMS, %ld steps, wall %.2f s",
+  qInfo("clearance %.2g m: band deviation %.4g m/s^2 RMS of %.4g (%.4f %%), raw deviation %.4g m/s^2 RMS, %ld steps, wall %.2f s",
         clearance_m, rms(d), rms(bi), 100.0 * rms(d) / rms(bi), [&] {
           double s = 0.0;
           for (size_t i = 0; i < ideal.size(); ++i) s += std::pow(r.slider_a_mps2[i] - ideal[i], 2);
