@@ -1,0 +1,173 @@
+// jointwear-cli wear: predicts the shell's wear over H hours of the driven rig
+// (core/wear: local Archard wear on the shell mesh, worn geometry fed back, cycle
+// jump) and writes DIR/summary.json, DIR/shell_map.csv (x_m,y_m,z_m,depth_m per
+// node, socket frame, unworn surface) and DIR/history.csv (max depth, worn volume
+// and clearance growth against cycle count). With --calibrate MEASURED.csv
+// (maximum depths by region, shared/spec/measured-data.md) it also fits the
+// wear coefficient to the measured quadrant depths.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_command.h"
+#include "core/io/wear_measurement.h"
+#include "core/wear/wear_calibration.h"
+#include "core/wear/wear_prediction.h"
+
+namespace jw::cli {
+namespace {
+
+void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(path + ": cannot write the output file");
+    body(out);
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot move the output into place");
+}
+
+std::array<double, 4> quadrantsFromMeasurement(const io::WearMeasurement& m) {
+  std::array<double, 4> q;
+  q.fill(std::numeric_limits<double>::quiet_NaN());
+  if (m.kind != io::WearMeasurement::Kind::Regions)
+    throw std::runtime_error(m.file + ": calibration needs maximum depths by region (quadrants)");
+  for (const auto& r : m.regions) {
+    for (int k = 0; k < 4; ++k)
+      if (std::abs(r.from_deg - 90.0 * k) < 1e-6 && std::abs(r.to_deg - 90.0 * (k + 1)) < 1e-6) q[k] = r.max_depth_m;
+  }
+  return q;
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args a(argv, {"scheme", "hours", "cycles", "out", "tolerance", "mesh-nodes", "sample-rate", "k-scale", "calibrate"},
+         {"quiet", "cycle-by-cycle"});
+  if (a.positional().size() != 1) throw UsageError("expected one STUDY.json");
+  std::optional<int> scheme;
+  if (a.value("scheme")) scheme = a.intValue("scheme", 0);
+  const study::Study st = study::loadStudyFile(a.positional()[0], scheme);
+  const std::string dir = a.require("out");
+  std::filesystem::create_directories(dir);
+
+  wear::WearOptions opt;
+  opt.hours = a.doubleValue("hours", 7.5);
+  if (!(opt.hours > 0.0)) throw UsageError("--hours must be positive");
+  if (a.value("cycles")) opt.cycles = a.intValue("cycles", 1);
+  if (a.value("tolerance")) opt.jump_tolerance = a.doubleValue("tolerance", 0.01);
+  if (a.value("mesh-nodes")) opt.mesh_nodes = a.intValue("mesh-nodes", 0);
+  opt.sample_rate_hz = a.doubleValue("sample-rate", opt.sample_rate_hz);
+  opt.wear_coefficient_scale = a.doubleValue("k-scale", 1.0);
+  opt.cycle_by_cycle = a.has("cycle-by-cycle");
+  const bool quiet = a.has("quiet");
+  const std::string title = st.name + (st.scheme >= 0 ? " / " + st.scheme_name : "");
+  const auto t0 = std::chrono::steady_clock::now();
+  opt.progress = [&](double f, const std::string& status) {
+    if (!quiet) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << "\r" << title << ": " << std::fixed << std::setprecision(1) << 100.0 * f << " %, " << status << ", "
+                << el << " s   " << std::defaultfloat << std::flush;
+    }
+    return true;
+  };
+  if (!quiet) std::cerr << title << ": settling and first wear cycle..." << std::flush;
+  const wear::WearResult r = wear::predictWear(st, opt);
+  if (!quiet) std::cerr << "\n";
+
+  nlohmann::json summary;
+  summary["study"] = st.name;
+  summary["scheme"] = st.scheme;
+  summary["scheme_name"] = st.scheme_name;
+  summary["hours"] = r.hours;
+  summary["cycles"] = r.cycles;
+  summary["max_depth_m"] = r.max_depth_m;
+  summary["quadrant_max_depth_m"] = r.quadrant_max_depth_m;
+  summary["quadrant_convention"] = "azimuth about the socket x axis from +y towards +z: [0,90), [90,180), [180,270), [270,360) deg";
+  summary["worn_volume_m3"] = r.worn_volume_m3;
+  summary["cycle_jumps"] = r.cycle_jumps;
+  summary["rejected_jumps"] = r.rejected_jumps;
+  summary["simulated_wear_cycles"] = r.simulated_cycles;
+  summary["largest_jump_cycles"] = r.largest_jump;
+  summary["jump_tolerance"] = r.jump_tolerance;
+  summary["wear_coefficient_m2_per_N"] = r.wear_coefficient_m2_per_N;
+  summary["mesh_nodes"] = r.mesh.nodeCount();
+  summary["mesh_spacing_m"] = r.mesh.meanSpacing_m();
+  summary["sliding_distance_per_cycle_m"] = r.sliding_distance_per_cycle_m;
+  summary["mean_normal_force_N"] = r.normal_force_mean_N;
+  summary["clearance_growth_m"] = r.history.back().clearance_growth_m;
+  summary["wall_time_s"] = r.wall_time_s;
+  nlohmann::json hist = nlohmann::json::array();
+  for (const auto& h : r.history)
+    hist.push_back({{"cycle", h.cycle}, {"max_depth_m", h.max_depth_m}, {"worn_volume_m3", h.worn_volume_m3},
+                    {"clearance_growth_m", h.clearance_growth_m}, {"jump", h.jump}});
+  summary["history"] = hist;
+
+  if (a.value("calibrate")) {
+    const io::WearMeasurement m = io::readWearMeasurement(*a.value("calibrate"));
+    const std::array<double, 4> measured = quadrantsFromMeasurement(m);
+    const double k0 = r.wear_coefficient_m2_per_N;
+    if (!(k0 > 0.0)) throw std::runtime_error("calibration needs a positive starting wear coefficient");
+    // Each evaluation is a whole prediction at coefficient k (same hours, mesh, tolerance).
+    wear::WearOptions copt = opt;
+    copt.progress = {};
+    copt.wear_coefficient_scale = 1.0;
+    if (!quiet) std::cerr << "calibrating the wear coefficient to " << m.file << "..." << std::flush;
+    const wear::CalibrationResult cal = wear::calibrateWearCoefficient(
+        measured,
+        [&](double k) {
+          copt.wear_coefficient_m2_per_N = k;
+          if (!quiet) std::cerr << "." << std::flush;
+          return wear::predictWear(st, copt).quadrant_max_depth_m;
+        },
+        k0, k0 / 1000.0, k0 * 1000.0, 1e-3);
+    if (!quiet) std::cerr << "\n";
+    summary["calibration"] = {{"measured_file", m.file},
+                              {"measured_quadrant_max_depth_m", measured},
+                              {"fitted_wear_coefficient_m2_per_N", cal.k_m2_per_N},
+                              {"predicted_quadrant_max_depth_m", cal.predicted_m},
+                              {"residual_rms_log", cal.residual_log},
+                              {"evaluations", cal.evaluations}};
+    std::cout << "calibration: k = " << cal.k_m2_per_N << " m^2/N, RMS log residual " << cal.residual_log << " ("
+              << cal.quadrants_used << " quadrants, " << cal.evaluations << " predictions)\n";
+  }
+
+  writeAtomically(dir + "/summary.json", [&](std::ostream& o) { o << std::setw(2) << summary << "\n"; });
+  writeAtomically(dir + "/shell_map.csv", [&](std::ostream& o) {
+    o << "x_m,y_m,z_m,depth_m\n" << std::setprecision(9);
+    for (int i = 0; i < r.mesh.nodeCount(); ++i) {
+      const auto p = r.mesh.position_S_m(i);
+      o << p.x() << ',' << p.y() << ',' << p.z() << ',' << std::setprecision(6) << r.mesh.depth_m()[i]
+        << std::setprecision(9) << '\n';
+    }
+  });
+  writeAtomically(dir + "/history.csv", [&](std::ostream& o) {
+    o << "cycle,max_depth_m,worn_volume_m3,clearance_growth_m,jump_cycles\n" << std::setprecision(8);
+    for (const auto& h : r.history)
+      o << h.cycle << ',' << h.max_depth_m << ',' << h.worn_volume_m3 << ',' << h.clearance_growth_m << ',' << h.jump
+        << '\n';
+  });
+  std::cout << title << ": " << r.hours << " h = " << r.cycles << " cycles, max depth " << r.max_depth_m * 1e3
+            << " mm, quadrants [" << r.quadrant_max_depth_m[0] * 1e3 << ", " << r.quadrant_max_depth_m[1] * 1e3 << ", "
+            << r.quadrant_max_depth_m[2] * 1e3 << ", " << r.quadrant_max_depth_m[3] * 1e3 << "] mm, worn volume "
+            << r.worn_volume_m3 * 1e9 << " mm^3\n"
+            << r.log << "\n";
+  return 0;
+}
+
+const CliRegistration reg({"wear",
+                           "wear STUDY.json [--scheme N] [--hours H | --cycles K] --out DIR [--tolerance T] [--mesh-nodes M] "
+                           "[--sample-rate HZ] [--k-scale S] [--cycle-by-cycle] [--calibrate MEASURED.csv] [--quiet]",
+                           "Predict the shell's Archard wear over H hours (cycle jump, worn shell fed back); write summary.json, "
+                           "shell_map.csv, history.csv.",
+                           run});
+
+}  // namespace
+}  // namespace jw::cli
