@@ -11,3 +11,7 @@ set_target_properties(jw_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 target_link_libraries(jw_core PUBLIC PkgConfig::MATIO)
+
+# Wear calibration (core/wear/wear_calibration.cpp): NLopt (Debian libnlopt-cxx-dev).
+find_package(NLopt REQUIRED)
+target_link_libraries(jw_core PUBLIC NLopt::nlopt)
