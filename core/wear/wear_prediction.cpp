@@ -59,6 +59,7 @@ class CycleRunner {
     std::vector<double> samples(nSamples_);
     for (long k = 0; k < nSamples_; ++k) samples[k] = t0 + (k + 0.5) * dt;
     slide_ = 0.0;
+    work_ = 0.0;
     force_ = 0.0;
     growth_ = 0.0;
     long inContact = 0;
@@ -71,6 +72,7 @@ class CycleRunner {
       const ContactInstant c = contactInstant(s, wb, ws);
       wear_->accumulate(c, dt, dh);
       slide_ += c.slip_S_mps.norm() * dt;
+      work_ += c.normal_force_N * c.slip_S_mps.norm() * dt;
       force_ += c.normal_force_N * dt;
       growth_ += mesh_.depthAt_m(c.n_S);
       ++inContact;
@@ -81,6 +83,7 @@ class CycleRunner {
   }
 
   double lastSliding_m() const { return slide_; }
+  double lastSlidingWork_J() const { return work_; }
   double lastMeanForce_N() const { return force_; }
   double lastClearanceGrowth_m() const { return growth_; }
   const mb::IntegrationStats& stats() const { return integ_->stats(); }
@@ -97,7 +100,7 @@ class CycleRunner {
   std::vector<mb::ContactSample> contacts_;
   double t_ = 0.0, period_ = 1.0;
   long nSamples_ = 1;
-  double slide_ = 0.0, force_ = 0.0, growth_ = 0.0;
+  double slide_ = 0.0, work_ = 0.0, force_ = 0.0, growth_ = 0.0;
 };
 
 }  // namespace
@@ -139,6 +142,7 @@ WearResult predictWear(const study::Study& st, const WearOptions& opt) {
     if (first) {
       res.sliding_distance_per_cycle_m = runner.lastSliding_m();
       res.normal_force_mean_N = runner.lastMeanForce_N();
+      res.sliding_work_per_cycle_J = runner.lastSlidingWork_J();
       first = false;
     }
   };

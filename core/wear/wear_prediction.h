@@ -58,6 +58,7 @@ struct WearResult {
   double jump_tolerance = 0.0;
   double sliding_distance_per_cycle_m = 0.0;  // contact-point slip over the first wear cycle
   double normal_force_mean_N = 0.0;           // over the first wear cycle
+  double sliding_work_per_cycle_J = 0.0;      // integral of F_n |v_t| dt at the contact point, first wear cycle
   double hours = 0.0;
   double wall_time_s = 0.0;
   bool cancelled = false;
