@@ -140,6 +140,7 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
                         cj.contact,
                         contact::NormalContactLaw(cj.contact),
                         0.0,
+                        {},
                         {}};
     cr.impact_velocity_mps = cj.contact.impact_velocity_floor_mps;
     clearances_.push_back(std::move(cr));
