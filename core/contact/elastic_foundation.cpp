@@ -8,12 +8,11 @@ namespace jw::contact {
 
 double elasticFoundationForce_N(double kf_Npm3, double R2_m, double c_m, double delta_m) {
   if (delta_m <= 0.0) return 0.0;
+  // The bracket of the spec's formula, (c + d)(1 - x0^3)/3 - c (1 - x0^2)/2 with
+  // x0 = c/(c + d), equals d^2 (2 + x0) / (6 (c + d)): no cancellation for d << c.
   const double a = c_m + delta_m;
-  // Written with 1 - x0 = delta / a factored out, so it keeps its precision for delta << c.
   const double x0 = c_m / a;
-  const double oneMinus = delta_m / a;
-  const double f = a * oneMinus * (1.0 + x0 + x0 * x0) / 3.0 - c_m * oneMinus * (1.0 + x0) / 2.0;
-  return 2.0 * std::numbers::pi * R2_m * R2_m * kf_Npm3 * f;
+  return 2.0 * std::numbers::pi * R2_m * R2_m * kf_Npm3 * delta_m * delta_m * (2.0 + x0) / (6.0 * a);
 }
 
 double elasticFoundationPressure_Pa(double kf_Npm3, double c_m, double delta_m, double phi_rad) {

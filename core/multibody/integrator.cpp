@@ -141,7 +141,7 @@ bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<d
       double ta = tOld, ga = gOld[k];
       for (int s = 1; s <= kProbe; ++s) {
         const double tb = s == kProbe ? tNew : tOld + (tNew - tOld) * s / kProbe;
-        if (tb >= tEvent) break;
+        if (tb > tEvent) break;
         double gb;
         if (s == kProbe) {
           gb = sys_.penetration_m(ynew, k);
