@@ -114,6 +114,11 @@ int run(const std::vector<std::string>& argv) {
     const io::WearMeasurement m = io::readWearMeasurement(*a.value("calibrate"));
     const std::array<double, 4> measured = quadrantsFromMeasurement(m);
     const double k0 = r.wear_coefficient_m2_per_N;
+    for (int q = 0; q < 4; ++q)
+      if (measured[q] > 0.0 && !(r.quadrant_max_depth_m[q] > 0.0))
+        std::cerr << "warning: quadrant " << 90 * q << "-" << 90 * (q + 1)
+                  << " deg is measured but predicted unworn at any k: the fit cannot match it (check the quadrant "
+                     "convention: azimuth about the socket x axis from +y towards +z)\n";
     if (!(k0 > 0.0)) throw std::runtime_error("calibration needs a positive starting wear coefficient");
     // Each evaluation is a whole prediction at coefficient k (same hours, mesh, tolerance).
     wear::WearOptions copt = opt;
