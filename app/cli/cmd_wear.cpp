@@ -132,7 +132,7 @@ int run(const std::vector<std::string>& argv) {
           if (!quiet) std::cerr << "." << std::flush;
           return wear::predictWear(st, copt).quadrant_max_depth_m;
         },
-        k0, k0 / 1000.0, k0 * 1000.0, 1e-3);
+        k0, k0 / 1000.0, k0 * 1000.0, 1e-2);  // 1 % in k: the prediction itself is good to its jump tolerance
     if (!quiet) std::cerr << "\n";
     summary["calibration"] = {{"measured_file", m.file},
                               {"measured_quadrant_max_depth_m", measured},
