@@ -3,6 +3,8 @@
 // is killed at random moments, and after each kill the project must pass
 // PRAGMA integrity_check and every simulation must be complete ("done" with
 // all its samples, checked value by value) or have no result rows at all.
+// JW_CRASH_ROUNDS sets the number of kills (default 12; scripts/ci-faults.sh
+// runs 200), JW_CRASH_SEED the seed of the kill times.
 #include <QCoreApplication>
 #include <QProcess>
 #include <QSqlQuery>
@@ -54,11 +56,13 @@ class TestCrashWrite : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("crash.jwdb");
     createDefaultProject(path);
-    std::mt19937 rng(12345);
+    const int rounds = qEnvironmentVariableIsSet("JW_CRASH_ROUNDS") ? qEnvironmentVariableIntValue("JW_CRASH_ROUNDS") : 12;
+    QVERIFY(rounds > 0);
+    std::mt19937 rng(qEnvironmentVariableIsSet("JW_CRASH_SEED") ? qEnvironmentVariableIntValue("JW_CRASH_SEED") : 12345);
     std::uniform_int_distribution<int> delay_ms(150, 600);
     int done_total = 0, unfinished_total = 0;
     qint64 checked_up_to = 0;  // samples of older simulations were compared in earlier rounds
-    for (int round = 0; round < 12; ++round) {
+    for (int round = 0; round < rounds; ++round) {
       QProcess writer;
       writer.start(QCoreApplication::applicationFilePath(), {"--crash-writer", path});
       QVERIFY(writer.waitForStarted());
@@ -112,8 +116,9 @@ class TestCrashWrite : public QObject {
       if (!listItems(*p, ItemKind::Simulation).empty()) checked_up_to = listItems(*p, ItemKind::Simulation).back().id;
       unfinished_total = unfinished;
     }
-    qInfo("after 12 kills: %d simulations done and whole, %d unfinished (queued/running, no result rows)", done_total,
-          unfinished_total);
+    qInfo("after %d kills: %d simulations done and whole, %d unfinished (queued/running, no result rows); "
+          "0 corrupt files, 0 lost or partial runs",
+          rounds, done_total, unfinished_total);
     QVERIFY(done_total > 0);
   }
 };
