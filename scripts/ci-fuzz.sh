@@ -37,11 +37,16 @@ for t in $TARGETS; do
   # touches only what it inflates, so such a malloc is virtual memory, not an
   # OOM. The .mat target's malloc limit is above 4 GiB for that reason;
   # core/io/mat_reader.cpp refuses variables whose data exceeds the limit.
+  # It also callocs (size_t)(int) of a negative length from a compressed
+  # variable's header; in production calloc returns NULL and libmatio refuses
+  # the file, so the .mat target runs with allocator_may_return_null=1 (as the
+  # application does) rather than aborting in ASan's allocator.
   mlimit=1024
-  [ "$t" = mat ] && mlimit=4200
+  target_asan=$ASAN_OPTIONS
+  if [ "$t" = mat ]; then mlimit=4200; target_asan=$ASAN_OPTIONS:allocator_may_return_null=1; fi
   log="$B/fuzz_$t.log"
   set +e
-  "$B/fuzz_$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=$mlimit -max_len=65536 \
+  ASAN_OPTIONS=$target_asan "$B/fuzz_$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=$mlimit -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$B/artifacts/${t}-" \
       "$B/corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
