@@ -3,6 +3,9 @@ file(GLOB JW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(jointwear-cli ${JW_CLI_SOURCES})
 target_link_libraries(jointwear-cli PRIVATE jw_db jw_core)
 target_compile_definitions(jointwear-cli PRIVATE JW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# sweep --mpi (app/cli/sweep_mpi.cpp); MPI_Init is called only with --mpi.
+find_package(MPI REQUIRED COMPONENTS C)
+target_link_libraries(jointwear-cli PRIVATE MPI::MPI_C)
 
 if(JW_BUILD_GUI)
   add_executable(jointwear gui_main.cpp)

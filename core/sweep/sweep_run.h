@@ -1,0 +1,48 @@
+#pragma once
+// One run of a sweep, wherever it executes (a local thread or an MPI worker):
+// the run's study document in, the outputs the sweep keeps out. Plain C++.
+// Tasks and outcomes encode to bytes (CBOR) so an MPI worker can receive the
+// task and send the outcome back to rank 0, the only database writer.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/results/simulation_result.h"
+#include "core/sweep/sweep_plan.h"
+
+namespace jw::sweep {
+
+struct SweepTask {
+  int run_index = 0;
+  int attempt = 1;
+  nlohmann::json study;  // the run's study (sweep::runStudyJson)
+  SweepOutputs outputs;
+  SweepRunSettings run;
+};
+
+struct SweepOutcome {
+  int run_index = 0;
+  bool ok = false;
+  bool cancelled = false;   // stopped by the cancel callback: the run goes back to pending
+  std::string error;        // !ok: why (a StudyError names the field)
+  nlohmann::json outputs = nlohmann::json::object();  // name -> number (see outputNames)
+  results::SimulationResult result;  // channels only if outputs.series; wear map if outputs.wear
+  std::string worker;  // "thread 3", "rank 2"
+};
+
+// Runs the task; never throws (a failure is an outcome with ok = false).
+// keepGoing is polled during the run; returning false cancels it.
+SweepOutcome executeSweepTask(const SweepTask& task, const std::function<bool()>& keepGoing = {});
+
+// Output columns in their table order (statistics, contact summary, wear, timing).
+const std::vector<std::string>& outputNames();
+
+std::vector<std::uint8_t> encodeTask(const SweepTask& t);
+SweepTask decodeTask(const std::vector<std::uint8_t>& bytes);
+std::vector<std::uint8_t> encodeOutcome(const SweepOutcome& o);
+SweepOutcome decodeOutcome(const std::vector<std::uint8_t>& bytes);
+
+}  // namespace jw::sweep
