@@ -3,8 +3,16 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "core/sim/driven_run.h"
+#include "core/sim/result_channels.h"
+#include "core/study/study.h"
 #include "db/project.h"
+#include "db/project_items.h"
 #include "db/study_store.h"
+#include "jw/version.h"
 
 namespace jw::db {
 
@@ -19,6 +27,90 @@ qint64 createDefaultProject(const QString& path) {
   auto project = Project::open(path);
   return addStudy(*project, QStringLiteral("RSSP reference platform"), referenceStudyJson(),
                   QStringLiteral("Reference study with schemes 0-3 (shared/spec/reference-platform.md)"));
+}
+
+std::string RunOverrides::toJson() const {
+  nlohmann::json j = nlohmann::json::object();
+  if (cycles > 0) j["cycles"] = cycles;
+  if (settling_cycles >= 0) j["settling_cycles"] = settling_cycles;
+  return j.dump();
+}
+
+RunOverrides RunOverrides::fromJson(const std::string& json) {
+  RunOverrides o;
+  try {
+    const auto j = nlohmann::json::parse(json.empty() ? std::string("{}") : json);
+    if (j.contains("cycles") && j["cycles"].is_number_integer()) o.cycles = j["cycles"].get<int>();
+    if (j.contains("settling_cycles") && j["settling_cycles"].is_number_integer())
+      o.settling_cycles = j["settling_cycles"].get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw DbError(std::string("solver settings are not valid JSON: ") + e.what());
+  }
+  return o;
+}
+
+qint64 queueScheme(Project& project, qint64 study_id, const QString& scheme_key, const RunOverrides& overrides) {
+  const QByteArray base = loadStudyJson(project, study_id);
+  QString name = scheme_key;
+  for (const auto& s : listSchemes(project, study_id))
+    if (s.key == scheme_key) name = s.name;
+  SimulationRequest r;
+  r.study_id = study_id;
+  r.scheme_key = scheme_key;
+  r.name = name;
+  r.study_json = scheme_key.isEmpty() ? base.toStdString() : schemeStudyJson(base.toStdString(), scheme_key.toStdString());
+  r.engine_version = QString::fromLatin1(jw::kEngineName);
+  r.solver_settings_json = overrides.toJson();
+  return queueSimulation(project, r);
+}
+
+ExecuteOutcome executeSimulation(Project& project, qint64 id, const ExecuteCallbacks& cb) {
+  ExecuteOutcome out;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  const SimulationInfo info = loadSimulation(project, id);
+  setSimulationStatus(project, id, SimulationStatus::Running);
+  sim::RunResult run;
+  double fs = 0.0;
+  try {
+    const nlohmann::json doc = study::parseStudyJson(info.study_json.toStdString(), info.name.toStdString());
+    const study::Study st = study::buildStudy(doc, std::nullopt);
+    const RunOverrides o = RunOverrides::fromJson(info.solver_settings_json.toStdString());
+    sim::RunOptions opt;
+    if (o.cycles > 0) opt.cycles = o.cycles;
+    if (o.settling_cycles >= 0) opt.settling_cycles = o.settling_cycles;
+    opt.progress = cb.progress;
+    opt.sample = cb.sample;
+    fs = st.outputs.sample_rate_hz;
+    run = sim::runStudy(st, opt);
+  } catch (const std::exception& e) {
+    out.status = SimulationStatus::Failed;
+    out.message = QString::fromStdString(e.what());
+    out.wall_time_s = elapsed();
+    setSimulationStatus(project, id, SimulationStatus::Failed, out.message);
+    return out;
+  }
+  out.wall_time_s = elapsed();
+  if (run.cancelled) {
+    out.status = SimulationStatus::Cancelled;
+    out.message = QStringLiteral("cancelled after %1 s").arg(out.wall_time_s, 0, 'f', 2);
+    setSimulationStatus(project, id, SimulationStatus::Cancelled, out.message);
+    return out;
+  }
+  saveFinishedSimulation(project, id, sim::toSimulationResult(run, fs));
+  out.status = SimulationStatus::Done;
+  out.message = QString::fromStdString(run.log);
+  return out;
+}
+
+std::vector<qint64> simulateAllSchemes(Project& project, qint64 study_id, const RunOverrides& overrides) {
+  std::vector<qint64> ids;
+  for (const auto& s : listSchemes(project, study_id)) {
+    const qint64 id = queueScheme(project, study_id, s.key, overrides);
+    executeSimulation(project, id);
+    ids.push_back(id);
+  }
+  return ids;
 }
 
 }  // namespace jw::db
