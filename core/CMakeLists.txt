@@ -15,3 +15,9 @@ target_link_libraries(jw_core PUBLIC PkgConfig::MATIO)
 # Wear calibration (core/wear/wear_calibration.cpp): NLopt (Debian libnlopt-cxx-dev).
 find_package(NLopt REQUIRED)
 target_link_libraries(jw_core PUBLIC NLopt::nlopt)
+
+# Measured-data analysis (core/analysis/): FFTW (Debian libfftw3-dev) for the
+# residual spectra, Ceres (libceres-dev) for the effect fits.
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Ceres REQUIRED)
+target_link_libraries(jw_core PUBLIC PkgConfig::FFTW3 Ceres::ceres)
