@@ -51,7 +51,7 @@ for t in $TARGETS; do
       "$B/corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || echo "?")
   if [ $rc -ne 0 ]; then
     echo "ci-fuzz: $t FAILED (exit $rc) after $execs executions; see $log and $B/artifacts/"
     grep -m3 -E 'ERROR|SUMMARY|undocumented' "$log" || true

@@ -153,6 +153,10 @@ RigRecording buildRigRecording(const std::string& file, std::vector<std::pair<st
         const auto [l, cc] = where.locate(r, trial_col);
         throw ParseError(file, l, cc, "trial number must be an integer");
       }
+      if (r < nrows && !(std::abs(tv[r]) <= 1e9)) {  // an int (found by fuzz/fuzz_rig_csv: 1e11 overflowed)
+        const auto [l, cc] = where.locate(r, trial_col);
+        throw ParseError(file, l, cc, "trial number out of range");
+      }
       if (r == nrows || tv[r] != tv[b]) {
         const int n = static_cast<int>(tv[b]);
         if (used[n]) {
