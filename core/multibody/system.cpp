@@ -174,6 +174,10 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
     }
     m_ += p.rows();
   }
+  first_.assign(m_, 0);
+  for (int r = 0; r < m_; ++r) first_[r] = r;
+  for (int b = 0; b < nb_; ++b)
+    for (int r : rowsOfBody_[b]) first_[r] = std::min(first_[r], rowsOfBody_[b].front());
   for (int b = 0; b < nb_; ++b)
     if (static_cast<int>(rowsOfBody_[b].size()) > kMaxRowsPerBody)
       throw std::invalid_argument("body '" + model_.bodies[b].name + "' has more than " +
@@ -521,19 +525,24 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
       }
     }
   }
-  // Cholesky factorisation S = L L^T in place (lower triangle).
+  // Cholesky factorisation S = L L^T in place (lower triangle). Row i of S and
+  // of L is zero left of first_[i], the first row sharing a body with it, so
+  // the loops start there (envelope Cholesky: joints far apart in the chain
+  // cost nothing).
+  const int* first = first_.data();
   for (int j = 0; j < m; ++j) {
     double* Lj = S + j * m;
     double d = Lj[j];
-    for (int q = 0; q < j; ++q) d -= Lj[q] * Lj[q];
+    for (int q = first[j]; q < j; ++q) d -= Lj[q] * Lj[q];
     if (!(d > 0.0))
       throw std::runtime_error("the constraint equations became singular (a joint locked up or the state diverged)");
     const double ljj = std::sqrt(d);
     Lj[j] = ljj;
     for (int i = j + 1; i < m; ++i) {
+      if (first[i] > j) continue;
       double* Li = S + i * m;
       double v = Li[j];
-      for (int q = 0; q < j; ++q) v -= Li[q] * Lj[q];
+      for (int q = std::max(first[i], first[j]); q < j; ++q) v -= Li[q] * Lj[q];
       Li[j] = v / ljj;
     }
   }
@@ -614,15 +623,17 @@ void System::solveMultipliers(const Eigen::VectorXd& Q) const {
       Y += 6;
     }
   }
+  const int* first = first_.data();
   for (int i = 0; i < m; ++i) {
     double v = rhs_(i);
     const double* Li = S + i * m;
-    for (int q = 0; q < i; ++q) v -= Li[q] * lambda_(q);
+    for (int q = first[i]; q < i; ++q) v -= Li[q] * lambda_(q);
     lambda_(i) = v / Li[i];
   }
   for (int i = m - 1; i >= 0; --i) {
     double v = lambda_(i);
-    for (int q = i + 1; q < m; ++q) v -= S[q * m + i] * lambda_(q);
+    for (int q = i + 1; q < m; ++q)
+      if (first[q] <= i) v -= S[q * m + i] * lambda_(q);
     lambda_(i) = v / S[i * m + i];
   }
 }

@@ -156,7 +156,8 @@ class System {
   int m_ = 0;
   static constexpr int kMaxRowsPerBody = 36;
   std::vector<Primitive> prims_;
-  std::vector<std::vector<int>> rowsOfBody_;  // constraint rows that involve each body
+  std::vector<std::vector<int>> rowsOfBody_;  // constraint rows that involve each body (ascending)
+  std::vector<int> first_;                     // first row sharing a body with each row: the envelope of S
   int driverRow_ = -1;
   std::vector<ClearanceRuntime> clearances_;
   std::vector<GuideRuntime> guides_;
