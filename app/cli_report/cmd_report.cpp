@@ -1,0 +1,85 @@
+// jointwear-cli report PROJECT.jwdb --comparison ID --pdf OUT.pdf [--html OUT.html] [--csv DIR]:
+// a stored comparison as a PDF / HTML / CSV report (ui/report). Compiled in only
+// with the GUI libraries (JW_BUILD_GUI). Without a display Qt runs on the
+// offscreen platform and the wear maps are left out with a note (Debian's VTK
+// renders through X; `xvfb-run jointwear-cli report ...` gives them).
+#include <QApplication>
+#include <QFileInfo>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "cli_command.h"
+#include "db/project.h"
+#include "ui/report/report.h"
+
+namespace {
+
+int run(const std::vector<std::string>& argv) {
+  jw::cli::Args args(argv, {"comparison", "pdf", "html", "csv", "page", "title"}, {"no-wear-images", "store", "quiet"});
+  if (args.positional().size() != 1) throw jw::cli::UsageError("expected one PROJECT.jwdb");
+  const std::string idText = args.require("comparison");
+  qint64 comparisonId = 0;
+  try {
+    comparisonId = std::stoll(idText);
+  } catch (const std::exception&) {
+    throw jw::cli::UsageError("--comparison needs a number, not '" + idText + "'");
+  }
+  jw::report::ReportOptions opt;
+  opt.pdfPath = QString::fromStdString(args.value("pdf").value_or(""));
+  opt.htmlPath = QString::fromStdString(args.value("html").value_or(""));
+  opt.csvDir = QString::fromStdString(args.value("csv").value_or(""));
+  if (opt.pdfPath.isEmpty() && opt.htmlPath.isEmpty() && opt.csvDir.isEmpty())
+    throw jw::cli::UsageError("give --pdf OUT.pdf, --html OUT.html or --csv DIR");
+  const std::string page = args.value("page").value_or("a4");
+  if (page == "a4" || page == "A4")
+    opt.pageSize = jw::report::PageSize::A4;
+  else if (page == "letter" || page == "Letter")
+    opt.pageSize = jw::report::PageSize::Letter;
+  else
+    throw jw::cli::UsageError("--page is a4 or letter");
+  opt.title = QString::fromStdString(args.value("title").value_or(""));
+  opt.renderWearMaps = !args.has("no-wear-images");
+  opt.storeInProject = args.has("store");
+  const bool quiet = args.has("quiet");
+
+  const QString path = QString::fromStdString(args.positional()[0]);
+  if (!QFileInfo::exists(path)) throw std::runtime_error("no project file " + args.positional()[0]);
+
+  // Qt Charts needs a QApplication; with no display, Qt's offscreen platform.
+  const char* display = std::getenv("DISPLAY");
+  if ((!display || !*display) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int qargc = 1;
+  static char name[] = "jointwear-cli";
+  static char* qargv[] = {name, nullptr};
+  std::unique_ptr<QApplication> app;
+  if (!QCoreApplication::instance()) app = std::make_unique<QApplication>(qargc, qargv);
+
+  auto project = jw::db::Project::open(path);
+  if (!quiet)
+    opt.progress = [](double f, const QString& status) {
+      std::cerr << "\rreport: " << static_cast<int>(100 * f) << " %, " << status.toStdString() << "          "
+                << std::flush;
+      return true;
+    };
+  const jw::report::ReportOutcome r = jw::report::exportReport(*project, comparisonId, opt);
+  if (!quiet) std::cerr << "\n";
+  for (const QString& n : r.notes) std::cerr << "note: " << n.toStdString() << "\n";
+  if (!r.ok) throw std::runtime_error(r.error.toStdString());
+  for (const QString& w : r.written) std::cout << "wrote " << w.toStdString() << "\n";
+  if (r.pdfPages > 0) std::cout << "PDF: " << r.pdfPages << " pages\n";
+  if (r.reportId > 0) std::cout << "stored as report " << r.reportId << " in the project\n";
+  return 0;
+}
+
+const jw::cli::CliRegistration reg(
+    {"report",
+     "report PROJECT.jwdb --comparison ID [--pdf OUT.pdf] [--html OUT.html] [--csv DIR] [--page a4|letter] "
+     "[--title TEXT] [--no-wear-images] [--store] [--quiet]",
+     "Export a stored comparison as a PDF / self-contained HTML report and CSV tables (wear map images need a "
+     "display: run under xvfb-run).",
+     run});
+
+}  // namespace

@@ -1,0 +1,99 @@
+#pragma once
+// Everything a report prints, gathered from one comparison stored in a project:
+// the comparison's experiment and simulations as the database holds them, the
+// curves over one crank cycle, the Table-7 rows (as stored with the comparison,
+// or computed when the comparison stored none), the wear maps with their
+// quadrant depths against the measured ones, and the loop-closure block when
+// the comparison's statistics JSON carries one. Reads only; no widgets.
+#include <QColor>
+#include <QDateTime>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "core/results/simulation_result.h"
+#include "core/signal/accel_statistics.h"
+#include "db/project.h"
+#include "db/project_items.h"
+
+namespace jw::report {
+
+// One study parameter: its path in the study JSON ("joints.C.radial_clearance_m"),
+// the unit its name carries ("m"), and its value as printed.
+struct Parameter {
+  QString path, unit, value;
+};
+
+// Flattens a study JSON into parameters, sorted by path; descriptions are left out.
+std::vector<Parameter> flattenStudy(const QByteArray& studyJson);
+// The unit spelled by a key's suffix: "_m" -> "m", "_mps2" -> "m/s^2", ... ; "1" for a
+// plain number (dimensionless), "" for text.
+QString unitOfKey(const QString& key, bool numeric);
+
+struct SimulationPart {
+  db::SimulationInfo info;
+  std::vector<Parameter> parameters;
+  std::vector<results::WearMap> wearMaps;
+  std::array<double, 4> quadrantMax_m{NAN, NAN, NAN, NAN};  // first socket map; NaN without one
+};
+
+struct MeasuredPart {
+  db::ExperimentInfo info;
+  std::vector<db::TrialSummary> trials;
+  QStringList processing;  // trimming, cycles, angle source per trial; averaging
+  std::vector<db::WearMeasurementSummary> wear;
+  std::array<double, 4> quadrantMax_m{NAN, NAN, NAN, NAN};  // from a "regions" measurement; NaN where not measured
+  double maxDepth_m = NAN;
+};
+
+// One plotted curve over a crank cycle.
+struct Series {
+  QString label;
+  QString kind;  // "ideal", "experiment", "simulation", "residual"
+  QString schemeKey;
+  qint64 id = 0;
+  QColor colour;
+  bool dashed = false;
+  std::vector<double> angle_deg;
+  std::vector<double> accel_mps2;   // for "residual": measured (or simulated) minus reference
+  std::vector<double> spread_mps2;  // experiment: standard deviation between trials
+};
+
+struct StatisticsRow {
+  QString scheme, source;  // source: "experiment 3", "simulation 7"
+  signal::CurveStatistics stats;
+};
+
+struct ReportData {
+  qint64 comparisonId = 0;
+  QString comparisonName, comparisonCreated, comparisonNotes;
+  QString projectPath;
+  QDateTime generated;
+  QString engineVersion;  // of this program (jw::kVersion)
+  std::vector<SimulationPart> simulations;
+  std::optional<MeasuredPart> measured;
+  std::vector<Series> accel;      // the reference first
+  std::vector<Series> residuals;  // measured - simulation, or simulation - reference
+  std::vector<StatisticsRow> rows;
+  bool rowsFromDatabase = false;  // true: the rows are the ones stored with the comparison
+  std::vector<std::pair<std::size_t, std::size_t>> changes;  // % change rows (from, to)
+  QJsonObject loopClosure;  // the explain block (rms_before_mps2, ...), empty if none
+  QStringList notes;        // what was missing or skipped
+  double crankSpeed_rpm = 60.0;
+};
+
+// Throws db::DbError if the comparison does not exist.
+ReportData gatherReport(db::Project& project, qint64 comparisonId);
+
+// Maximum depth per quadrant of the shell around its x axis (azimuth atan2(z, y)
+// from +y towards +z: [0,90), [90,180), [180,270), [270,360) degrees) of a map
+// stored on the polar/azimuth grid about the socket's z axis.
+std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
+
+QColor schemeColour(const QString& schemeKey, bool measured = false);
+
+}  // namespace jw::report
