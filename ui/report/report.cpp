@@ -11,7 +11,7 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QTextDocument>
-#include <QTextFrame>
+#include <QTextBlock>
 
 #include <cmath>
 #include <map>
@@ -341,7 +341,18 @@ std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const 
                                    cr)));
     }
   }
-  return out;
+  // A heading and the text after it become one block: a long table never leaves its heading behind.
+  std::vector<Block> merged;
+  for (Block& b : out) {
+    if (b.kind == Block::Kind::Html && !merged.empty() && merged.back().keepWithNext &&
+        merged.back().kind == Block::Kind::Html) {
+      merged.back().html += b.html;
+      merged.back().keepWithNext = b.keepWithNext;
+      continue;
+    }
+    merged.push_back(std::move(b));
+  }
+  return merged;
 }
 
 // ---------------------------------------------------------------- PDF
@@ -415,12 +426,9 @@ QByteArray renderPdf(const std::vector<Block>& blocks, const QString& title, Pag
       y += heights[i] + gap;
       continue;
     }
-    // A text block longer than what is left of the page: page-sized slices of its own
-    // layout, the first one below what the page already holds (the root frame's top margin).
-    if (y > bodyH / 2) ++page, y = 0;
-    QTextFrameFormat ff = docs[i]->rootFrame()->frameFormat();
-    ff.setTopMargin(y);
-    docs[i]->rootFrame()->setFrameFormat(ff);
+    // A text block longer than what is left of the page: from a new page, in page-sized
+    // slices of its own layout (QTextDocument keeps lines and table rows whole).
+    if (y > 0) ++page, y = 0;
     docs[i]->setPageSize(QSizeF(W, bodyH));
     const int n = docs[i]->pageCount();
     for (int k = 0; k < n; ++k) {

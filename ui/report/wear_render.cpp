@@ -85,7 +85,7 @@ void addView(vtkRenderWindow* win, vtkPolyData* mesh, vtkLookupTable* lut, doubl
   cam->SetPosition(5.0 * eye[0], 5.0 * eye[1], 5.0 * eye[2]);
   cam->SetViewUp(0, 0, 1);
   ren->ResetCamera();
-  cam->Zoom(1.15);
+  cam->Zoom(1.45);
   win->AddRenderer(ren);
 }
 
