@@ -130,7 +130,12 @@ Sim runSim(const json& studyJson, int cycles, bool pseudo, double omega) {
     std::vector<double> raw(n);
     for (std::size_t i = 0; i < n; ++i) raw[i] = r.crank_angle_deg[i] * kPi / 180.0;
     raw = signal::unwrapAngle(raw);
-    for (std::size_t i = 0; i < n; ++i) out.th[i] = pseudo ? omega * r.time_s[i] : raw[i];
+    // pseudo angle: the simulation's own mean crank speed times time (as the
+    // measured trials' angle is their own estimated mean speed times time)
+    double w = omega;
+    if (pseudo && n > 1 && r.time_s.back() > r.time_s.front())
+      w = std::abs(raw.back() - raw.front()) / (r.time_s.back() - r.time_s.front());
+    for (std::size_t i = 0; i < n; ++i) out.th[i] = pseudo ? raw.front() + w * (r.time_s[i] - r.time_s.front()) : raw[i];
     out.s = r.sensor_a_mps2.size() == n ? r.sensor_a_mps2 : r.slider_a_mps2;
     out.v = r.slider_v_mps;
     out.a = r.slider_a_mps2;
@@ -142,6 +147,83 @@ Sim runSim(const json& studyJson, int cycles, bool pseudo, double omega) {
     out.error = e.what();
   }
   return out;
+}
+
+// The mean crank frequency of a trial whose angle comes from the nominal speed:
+// the frequency f at which the record's cycles are most coherent, i.e. the
+// cycles of length 1/f (linear interpolation on a phase grid) differ least from
+// their average (the non-synchronous remainder is smallest). Unlike a spectral
+// peak this is unbiased for any periodic signal, however few cycles the record
+// has. Grid over +-searchRel of the nominal, then finer grids and a golden
+// section. Returns the nominal frequency when the record has no content that
+// repeats from cycle to cycle (nothing to lock onto).
+double estimateCrankFrequency(const std::vector<double>& t, const std::vector<double>& a, double fNom, double fs,
+                              double searchRel, double* relSigma) {
+  const std::size_t L = a.size();
+  if (relSigma) *relSigma = 0.0;
+  if (L < 64 || !(fNom > 0) || !(fs > 0)) return fNom;
+  const double T = t.back() - t.front();
+  const double dt = T / static_cast<double>(L - 1);
+  const int C = static_cast<int>(std::floor(T * fNom * (1.0 - searchRel)));
+  if (C < 2) return fNom;  // one cycle: no cycle-to-cycle coherence to use
+  const int N = std::max(16, static_cast<int>(std::lround(fs / fNom)));
+  // linear interpolation; g: the factor by which it scales white noise's variance
+  // ((1-s)^2 + s^2), which depends on f: without normalising by it the noise
+  // alone would prefer frequencies whose samples fall between the recorded ones
+  auto value = [&](double tt, double& g) {
+    const double x = tt / dt;
+    const std::size_t i = std::min<std::size_t>(L - 2, static_cast<std::size_t>(std::max(0.0, std::floor(x))));
+    const double s = x - static_cast<double>(i);
+    g = (1 - s) * (1 - s) + s * s;
+    return a[i] + s * (a[i + 1] - a[i]);
+  };
+  // remainder variance and synchronous variance per sample
+  auto coherence = [&](double f, double* syncVar) {
+    std::vector<double> mean(N, 0.0), sq(N, 0.0);
+    double gsum = 0, g = 1;
+    for (int c = 0; c < C; ++c)
+      for (int j = 0; j < N; ++j) {
+        const double v = value((c + static_cast<double>(j) / N) / f, g);
+        mean[j] += v / C;
+        sq[j] += v * v;
+        gsum += g;
+      }
+    double rem = 0, mu = 0, sv = 0;
+    for (int j = 0; j < N; ++j) rem += sq[j] - C * mean[j] * mean[j], mu += mean[j] / N;
+    for (int j = 0; j < N; ++j) sv += (mean[j] - mu) * (mean[j] - mu) / N;
+    if (syncVar) *syncVar = sv;
+    return rem / (gsum * (C - 1) / C);
+  };
+  auto search = [&](double lo, double hi, int grid) {
+    double best = lo, bj = 1e300;
+    for (int i = 0; i <= grid; ++i) {
+      const double f = lo + (hi - lo) * i / grid;
+      const double j = coherence(f, nullptr);
+      if (j < bj) bj = j, best = f;
+    }
+    double l = best - (hi - lo) / grid, h = best + (hi - lo) / grid;
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    for (int it = 0; it < 30; ++it) {
+      const double x1 = h - g * (h - l), x2 = l + g * (h - l);
+      if (coherence(x1, nullptr) < coherence(x2, nullptr)) h = x2;
+      else l = x1;
+    }
+    return 0.5 * (l + h);
+  };
+  double f = search(fNom * (1 - searchRel), fNom * (1 + searchRel), 120);
+  f = search(f * (1 - 2 * searchRel / 120), f * (1 + 2 * searchRel / 120), 20);
+  double syncVar = 0;
+  const double rem = coherence(f, &syncVar);
+  // nothing coherent: the synchronous variance is what averaging C cycles of the remainder leaves
+  if (!(syncVar > 10.0 * rem / C)) return fNom;
+  if (relSigma) {
+    // curvature of the remainder at the minimum: sigma_f^2 = 2 var(J) / J'' with var(J) ~ 2 J^2 / (N (C - 1))
+    const double h = 1e-4 * f;
+    const double jp = coherence(f + h, nullptr), jm = coherence(f - h, nullptr);
+    const double curv = (jp + jm - 2 * rem) / (h * h);
+    if (curv > 0) *relSigma = std::sqrt(2.0 * 2.0 * rem * rem / (static_cast<double>(N) * (C - 1)) / curv) / f;
+  }
+  return f;
 }
 
 struct Trial {
@@ -590,8 +672,38 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   for (const auto& t : inTrials)
     if (!t.angle_measured) A.pseudo_ = true;
 
+  // ---- angle from the nominal speed: the actual mean crank period from the data.
+  // A drive never runs exactly at its nominal speed (and a speed ripple changes
+  // the mean speed too): an angle from the nominal speed drifts against the
+  // mechanism, smearing the cycle average and leaving crank-harmonic content in
+  // the non-synchronous part. Each such trial gets the angle 2 pi f t with f the
+  // frequency at which its cycles are most coherent.
+  std::vector<MeasuredTrial> ownTrials;
+  if (A.pseudo_) {
+    ownTrials = inTrials;
+    double fsum = 0;
+    int nf = 0;
+    for (auto& mt : ownTrials) {
+      if (mt.angle_measured || mt.time_s.size() < 16 || mt.accel_mps2.size() != mt.time_s.size()) continue;
+      const double fsT = (mt.time_s.size() - 1) / (mt.time_s.back() - mt.time_s.front());
+      double rel = 0;
+      const double f = estimateCrankFrequency(mt.time_s, mt.accel_mps2, A.fcrank_, fsT, 0.03, &rel);
+      for (std::size_t i = 0; i < mt.time_s.size(); ++i) mt.angle_rad[i] = kTwoPi * f * (mt.time_s[i] - mt.time_s.front());
+      fsum += f, ++nf;
+      rep.notes.push_back(mt.name + ": mean crank frequency estimated from the data " + fmtNum(f, 8) + " Hz (nominal " +
+                          fmtNum(A.fcrank_, 6) + " Hz, " + fmtNum(100.0 * (f / A.fcrank_ - 1.0), 3) + " %, +- " +
+                          fmtNum(100.0 * rel, 2) + " %)");
+      A.log("explain: " + rep.notes.back());
+    }
+    if (nf > 0) {
+      A.fcrank_ = fsum / nf;
+      A.omega_ = kTwoPi * A.fcrank_;
+    }
+  }
+  const std::vector<MeasuredTrial>& trialsIn = A.pseudo_ ? ownTrials : inTrials;
+
   // ---- trials: steady part, complete revolutions
-  for (const auto& mt : inTrials) {
+  for (const auto& mt : trialsIn) {
     if (mt.time_s.size() < 16 || mt.angle_rad.size() != mt.time_s.size() || mt.accel_mps2.size() != mt.time_s.size())
       throw std::invalid_argument("explain: trial " + mt.name + " is too short or inconsistent");
     std::size_t b = 0, e = mt.time_s.size();
@@ -792,6 +904,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   const double df = A.fs_ / L;
   const double thr = chi2Quantile(dofP, 1.0 - options.alpha / nbins) / dofP;
   std::vector<Tone> tones;
+  std::vector<std::pair<Tone, int>> harmonicTones;  // leakage of crank-harmonic content (tone, order)
   {
     std::vector<int> peaks;
     for (int j = 0; j < nbins; ++j) {
@@ -829,7 +942,17 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         if (pw(a) > pw(b)) hi = b;
         else lo = a;
       }
-      tones.push_back({0.5 * (lo + hi), std::sqrt(2.0 * e), P[j] / floorP[j]});
+      Tone tone{0.5 * (lo + hi), std::sqrt(2.0 * e), P[j] / floorP[j]};
+      // A tone at a crank harmonic (within half a bin) where the cycle average
+      // has stronger content at that order is that content leaking into the
+      // non-synchronous part (a crank speed not constant between or within
+      // trials): crank-harmonic content, not a non-synchronous tone.
+      const int ko = static_cast<int>(std::lround(tone.f / A.fcrank_));
+      if (ko >= 1 && ko < K && std::abs(tone.f - ko * A.fcrank_) <= 0.5 * df && 2.0 * std::abs(A.M_[ko]) > tone.amp) {
+        harmonicTones.push_back({tone, ko});
+        continue;
+      }
+      tones.push_back(tone);
     }
   }
 
@@ -884,6 +1007,10 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     json tj = json::array();
     for (const auto& t : tones) tj.push_back({{"frequency_hz", t.f}, {"amplitude_mps2", t.amp}, {"power_over_floor", t.ratio}});
     feat["non_harmonic_tones"] = tj;
+    json hj = json::array();
+    for (const auto& [t, k] : harmonicTones)
+      hj.push_back({{"order", k}, {"frequency_hz", t.f}, {"amplitude_mps2", t.amp}, {"power_over_floor", t.ratio}});
+    feat["non_repeatable_crank_harmonic_content"] = hj;
     // ringing: the strongest whitened residual band above 20 crank orders, its half-power width
     int kr = -1;
     double best = 0;
@@ -939,6 +1066,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   }
   // scores of every candidate id (refined, else screened)
   std::map<std::string, CandidateScore> scores;
+  std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but below the model-form floor
   auto scoreOf = [&](const FitResult& fr, double chi2, bool isRef) {
     CandidateScore c;
     c.id = fr.spec.v[0]->id;
@@ -948,6 +1076,19 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     c.score = bicGain(c.delta_chi2, k);
     c.p_value = chi2Survival(k, c.delta_chi2);
     c.significant = isRef && c.p_value < alphaC && c.score > 0;
+    // An effect must change the cycle-averaged prediction by more than the
+    // plausible variations of the uncertain parameters do: below the model-form
+    // floor its improvement cannot be told from the model's own uncertainty.
+    if (c.significant && fr.eval && fr.eval->ok) {
+      const double after = cycleRms(fr.eval->sim.S, fr.eval->shift);
+      const double gain2 = rep.cycle_rms_before_mps2 * rep.cycle_rms_before_mps2 - after * after;
+      if (!(gain2 > model2)) {
+        c.significant = false;
+        belowFloor.push_back(c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") + " improves the cycle-averaged residual by " +
+                             fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS, below the model-form floor " +
+                             fmtNum(std::sqrt(model2), 3) + " m/s^2");
+      }
+    }
     std::vector<double> x;
     for (int j = 0; j < fr.spec.nparams(); ++j) x.push_back(toPhys(fr.spec.param(j), fr.z[j]));
     c.parameters = effectParametersJson(*fr.spec.v[0], x, isRef ? fr.sx : std::vector<double>{});
@@ -1001,7 +1142,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       for (auto& pr : pairs) {
         const int k2 = static_cast<int>(pr.spec.v[1]->params.size()) + (pr.spec.v[1]->id == "drive_speed_ripple" ? 1 : 0);
         const double d = best->chi2 - pr.chi2;
-        if (chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0 && (!bestPair || pr.chi2 < bestPair->chi2)) bestPair = &pr;
+        bool aboveFloor = true;
+        if (pr.eval && pr.eval->ok && best->eval && best->eval->ok) {
+          const double b1 = cycleRms(best->eval->sim.S, best->eval->shift), b2 = cycleRms(pr.eval->sim.S, pr.eval->shift);
+          aboveFloor = b1 * b1 - b2 * b2 > model2;
+          if (!aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0)
+            belowFloor.push_back(pr.spec.name() + ": the second effect improves the cycle-averaged residual by less than the model-form floor");
+        }
+        if (aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0 && (!bestPair || pr.chi2 < bestPair->chi2)) bestPair = &pr;
       }
       if (bestPair) finalFit = *bestPair;
       finalFit.eval = nullptr;  // owned by f2
@@ -1076,6 +1224,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     int maxC = 0;
     for (const auto& tr : A.trials_) maxC = std::max(maxC, tr.cycles);
     bool bvUsed = false;
+    const std::vector<std::vector<double>> rawPreBV = rawAfter;
     for (const auto& tone : tones) {
       const double disp = tone.amp / std::pow(kTwoPi * std::max(tone.f, 1e-6), 2);
       const bool plausible = !bvUsed && tone.f > 0 && tone.f < 0.45 * A.fs_ && disp <= 1e-3 && finalStudy.contains("sensor");
@@ -1171,6 +1320,35 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       finalStudy = applyEffect(finalStudy, bv, {tone.f, am, phases.empty() ? 0.0 : phases[0]});
       rep.effects.push_back(fe);
     }
+    // Tones that the fitted base vibration accounts for (its spectral leakage
+    // into neighbouring bins and into the cycle average) are no longer
+    // unexplained: test the others again on the non-synchronous part with the
+    // fitted vibration removed.
+    if (bvUsed) {
+      std::vector<std::vector<double>> uAfter = u;
+      for (std::size_t i = 0; i < uAfter.size(); ++i)
+        for (std::size_t s = 0; s < uAfter[i].size() && s < rawPreBV[i].size(); ++s) uAfter[i][s] -= rawPreBV[i][s] - rawAfter[i][s];
+      auto stillThere = [&](const Tone& t) {
+        const int j = std::clamp(static_cast<int>(std::lround(t.f / df)), 0, nbins - 1);
+        double acc = 0;
+        for (const auto& x : uAfter) {
+          cd sum = 0;
+          const cd step = std::polar(1.0, -kTwoPi * t.f / A.fs_);
+          cd ph = 1;
+          for (std::size_t i = 0; i < L; ++i) sum += x[i] * hann[i] * ph, ph *= step;
+          acc += ((j == 0 || 2 * j == static_cast<int>(L)) ? 1.0 : 2.0) * std::norm(sum) / (double(L) * sw2) / nT;
+        }
+        return acc > thr * floorP[j];
+      };
+      std::vector<Tone> keep;
+      for (const auto& t : leftover)
+        if (stillThere(t)) keep.push_back(t);
+      leftover = keep;
+      std::vector<std::pair<Tone, int>> keepH;
+      for (const auto& h : harmonicTones)
+        if (stillThere(h.first)) keepH.push_back(h);
+      harmonicTones = keepH;
+    }
     (void)msNonSync;
   }
   rep.rms_before_mps2 = std::sqrt(msBefore);
@@ -1233,6 +1411,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
                      fmtNum(t.f, 4) + " Hz, " + fmtNum(t.amp, 3) + " m/s^2 (not synchronous with the crank)";
     rep.unexplained.push_back(ue);
   }
+  for (const auto& [t, k] : harmonicTones) {
+    Unexplained ue;
+    ue.frequency_hz = t.f;
+    ue.amplitude_mps2 = t.amp;
+    ue.description = "crank-harmonic content at order " + std::to_string(k) + " (" + fmtNum(t.f, 4) + " Hz), " + fmtNum(t.amp, 3) +
+                     " m/s^2 that does not repeat from cycle to cycle (crank speed varying within or between trials?)";
+    rep.unexplained.push_back(ue);
+  }
   for (auto& [id, c] : scores) rep.candidates.push_back(c);
   for (const auto& id : ids)
     if (!scores.count(id)) {
@@ -1246,6 +1432,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   rep.final_patch = finalStudy;
   rep.simulations = A.sims_;
   rep.notes.push_back("model-form floor from " + std::to_string(perts.size()) + " plausible variations of the uncertain parameters");
+  for (const auto& b : belowFloor) rep.notes.push_back("refused (below the model-form floor): " + b);
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rep;
 }
@@ -1302,6 +1489,8 @@ std::string ExplainReport::summary() const {
     os << "    evidence: " << e.evidence << "\n";
   }
   for (const auto& u : unexplained) os << "Unexplained: " << u.description << "\n";
+  for (const auto& n : notes)
+    if (n.rfind("refused", 0) == 0) os << "Note: " << n << "\n";
   os << "Candidates (BIC gain, p-value):\n";
   for (const auto& c : candidates)
     os << "  " << std::left << std::setw(20) << c.id << std::setw(16) << c.variant << std::right << std::setw(12) << c.score

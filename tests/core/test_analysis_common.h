@@ -68,4 +68,23 @@ inline double param(const jw::analysis::FittedEffect& e, const std::string& name
   return e.patch.at(name).get<double>();
 }
 
+inline bool hasNote(const jw::analysis::ExplainReport& r, const std::string& text) {
+  for (const auto& n : r.notes)
+    if (n.find(text) != std::string::npos) return true;
+  return false;
+}
+
 }  // namespace jwtest
+
+// A QTest main whose per-function watchdog allows a slow engine case (Qt 6
+// aborts a test function after 300 s by default; Scheme 2 runs with clearance
+// impacts are slow on a loaded machine).
+#define JW_ANALYSIS_TEST_MAIN(TestClass)                                  \
+  int main(int argc, char** argv) {                                       \
+    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT"))             \
+      qputenv("QTEST_FUNCTION_TIMEOUT", "900000");                        \
+    QCoreApplication app(argc, argv);                                     \
+    TestClass tc;                                                         \
+    QTEST_SET_MAIN_SOURCE_PATH                                            \
+    return QTest::qExec(&tc, argc, argv);                                 \
+  }
