@@ -107,10 +107,11 @@ void markRunIssued(Project& p, qint64 sweep_id, int run_index, const QString& wo
   });
 }
 
-void markRunPending(Project& p, qint64 sweep_id, int run_index) {
+void markRunPending(Project& p, qint64 sweep_id, int run_index, bool cancelled) {
   p.transaction([&] {
-    exec(p.db(), QStringLiteral("UPDATE sweep_runs SET status = 'pending', worker = '' WHERE sweep_id = ? AND run_index = ? AND status = 'running'"),
-         {sweep_id, run_index});
+    exec(p.db(), QStringLiteral("UPDATE sweep_runs SET status = 'pending', worker = '', attempts = max(attempts - ?, 0) "
+                                "WHERE sweep_id = ? AND run_index = ? AND status = 'running'"),
+         {cancelled ? 1 : 0, sweep_id, run_index});
   });
 }
 

@@ -38,7 +38,9 @@ int recoverInterruptedRuns(Project& project, qint64 sweep_id);
 std::vector<int> runsToDo(Project& project, qint64 sweep_id, bool retry_failed = false);
 
 void markRunIssued(Project& project, qint64 sweep_id, int run_index, const QString& worker);  // running, attempts + 1
-void markRunPending(Project& project, qint64 sweep_id, int run_index);                       // handed back
+// Handed back (a lost worker's run); cancelled = true: the run was stopped before it finished and
+// its hand-out is not counted as an attempt.
+void markRunPending(Project& project, qint64 sweep_id, int run_index, bool cancelled = false);
 
 // Stores a run's outcome: a done simulation with its results and the run's
 // outputs, or a failed simulation with its error. A run already done is left

@@ -16,7 +16,11 @@
 #include <mpi.h>
 
 #include <csignal>
+#include <cstring>
+#include <list>
+#include <memory>
 #include <cstdlib>
+#include <deque>
 #include <future>
 #include <iostream>
 #include <set>
@@ -26,11 +30,54 @@
 namespace jw::cli::sweeprun {
 namespace {
 
-enum Tag : int { kRequest = 1, kTask = 2, kStop = 3, kHeartbeat = 4, kResult = 5 };
+// Set when a rank was lost: OpenMPI 4 can hang in MPI_Finalize with a dead peer, so the survivors leave without it.
+int g_peerLost = 0;
 
-void sendBytes(const std::vector<std::uint8_t>& b, int dest, int tag) {
-  MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD);
-}
+enum Tag : int { kRequest = 1, kTask = 2, kStop = 3, kHeartbeat = 4, kResult = 5, kBye = 6 };
+
+// Every send is non-blocking: two ranks each sending a large message to the other (a task one way,
+// an outcome the other) would otherwise wait for each other for ever (rendezvous protocol).
+class Outbox {
+ public:
+  void post(std::vector<std::uint8_t> bytes, int dest, int tag) {
+    auto m = std::make_unique<Msg>();
+    m->bytes = std::move(bytes);
+    m->dest = dest;
+    MPI_Isend(m->bytes.data(), static_cast<int>(m->bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &m->req);
+    msgs_.push_back(std::move(m));
+  }
+  void postEmpty(int dest, int tag, int value = 0) {
+    std::vector<std::uint8_t> b(sizeof(int));
+    std::memcpy(b.data(), &value, sizeof(int));
+    post(std::move(b), dest, tag);
+  }
+  // Completes what it can; returns the number still pending (to ranks not in `ignore`).
+  std::size_t progress(const std::set<int>& ignore = {}) {
+    std::size_t pending = 0;
+    for (auto it = msgs_.begin(); it != msgs_.end();) {
+      int done = 0;
+      MPI_Test(&(*it)->req, &done, MPI_STATUS_IGNORE);
+      if (done) {
+        it = msgs_.erase(it);
+      } else {
+        if (!ignore.count((*it)->dest)) ++pending;
+        ++it;
+      }
+    }
+    return pending;
+  }
+  void drain(const std::set<int>& ignore = {}) {
+    while (progress(ignore) > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+
+ private:
+  struct Msg {
+    std::vector<std::uint8_t> bytes;
+    int dest = 0;
+    MPI_Request req = MPI_REQUEST_NULL;
+  };
+  std::list<std::unique_ptr<Msg>> msgs_;  // sends to a lost rank are abandoned here
+};
 
 std::vector<std::uint8_t> recvBytes(const MPI_Status& st) {
   int n = 0;
@@ -40,28 +87,9 @@ std::vector<std::uint8_t> recvBytes(const MPI_Status& st) {
   return b;
 }
 
-void sendEmpty(int dest, int tag) {
-  int zero = 0;
-  MPI_Send(&zero, 1, MPI_INT, dest, tag, MPI_COMM_WORLD);
-}
-
-void recvEmpty(const MPI_Status& st) {
-  int v = 0;
-  MPI_Recv(&v, 1, MPI_INT, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-}
+void recvEmpty(const MPI_Status& st) { recvBytes(st); }
 
 std::string rankName(int r) { return "rank " + std::to_string(r); }
-
-// Waits for a message from rank 0 without spinning a core (MPI_Probe busy-polls).
-MPI_Status probeFromRoot() {
-  MPI_Status st;
-  for (;;) {
-    int flag = 0;
-    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-    if (flag) return st;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-}
 
 int worker(int rank, const SweepCommandOptions& o) {
   // Tests: this rank dies (SIGKILL) when it receives its K-th run.
@@ -69,27 +97,65 @@ int worker(int rank, const SweepCommandOptions& o) {
   if (const char* r = std::getenv("JW_SWEEP_TEST_KILL_RANK"); r && std::atoi(r) == rank)
     killAt = std::getenv("JW_SWEEP_TEST_KILL_AT_TASK") ? std::atoi(std::getenv("JW_SWEEP_TEST_KILL_AT_TASK")) : 1;
   int received = 0;
+  using clock = std::chrono::steady_clock;
   const auto beat = std::chrono::milliseconds(static_cast<long>(o.heartbeat_s * 1000));
+  // Two runs in hand (one computing, one queued), so the next starts while rank 0 stores the last.
+  std::deque<sweep::SweepTask> queue;
+  std::future<sweep::SweepOutcome> fut;
+  bool computing = false, stop = false;
+  int requested = 0;  // requests not answered yet
+  int computingIndex = -1;
+  auto lastBeat = clock::now();
+  Outbox out;
   for (;;) {
-    sendEmpty(0, kRequest);
-    MPI_Status st = probeFromRoot();
-    if (st.MPI_TAG == kStop) {
-      recvEmpty(st);
-      break;
+    out.progress();
+    bool active = false;
+    while (!stop && (computing ? 1 : 0) + static_cast<int>(queue.size()) + requested < 2) {
+      out.postEmpty(0, kRequest);
+      ++requested;
     }
-    const sweep::SweepTask task = sweep::decodeTask(recvBytes(st));
-    if (++received == killAt) std::raise(SIGKILL);
-    auto fut = std::async(std::launch::async, [&] {
-      return sweep::executeSweepTask(task, [] { return !stopRequested().load(); });
-    });
-    while (fut.wait_for(beat) != std::future_status::ready) {
-      int idx = task.run_index;
-      MPI_Send(&idx, 1, MPI_INT, 0, kHeartbeat, MPI_COMM_WORLD);
+    if (!computing && !queue.empty()) {
+      const sweep::SweepTask t = std::move(queue.front());
+      queue.pop_front();
+      computingIndex = t.run_index;
+      fut = std::async(std::launch::async, [t] {
+        return sweep::executeSweepTask(t, [] { return !stopRequested().load(); });
+      });
+      computing = true;
     }
-    sweep::SweepOutcome out = fut.get();
-    out.worker = rankName(rank);
-    sendBytes(sweep::encodeOutcome(out), 0, kResult);
+    if (stop && !computing && queue.empty()) break;
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      active = true;
+      if (st.MPI_TAG == kStop) {
+        const auto b = recvBytes(st);
+        if (b.size() >= sizeof(int)) std::memcpy(&g_peerLost, b.data(), sizeof(int));
+        stop = true;
+      } else {
+        queue.push_back(sweep::decodeTask(recvBytes(st)));
+        --requested;
+        if (++received == killAt) {
+          out.drain();  // dies between messages (a death inside a transfer can stall OpenMPI's shared-memory transport)
+          std::raise(SIGKILL);
+        }
+      }
+    }
+    if (computing && fut.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      sweep::SweepOutcome oc = fut.get();
+      oc.worker = rankName(rank);
+      out.post(sweep::encodeOutcome(oc), 0, kResult);
+      computing = false;
+      active = true;
+    } else if (computing && clock::now() - lastBeat >= beat) {
+      out.postEmpty(0, kHeartbeat, computingIndex);
+      lastBeat = clock::now();
+    }
+    if (!active) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+  out.postEmpty(0, kBye);
+  out.drain();
   return 0;
 }
 
@@ -107,17 +173,21 @@ int root(int size, const SweepCommandOptions& o) {
   LocalPool pool(jobs);
   using clock = std::chrono::steady_clock;
   std::map<int, clock::time_point> lastSeen;
-  std::set<int> waiting, stopped, lost;
+  std::map<int, int> waiting;  // unanswered requests per worker (up to 2)
+  std::set<int> stopped, lost, bye;
   const auto timeout = std::chrono::milliseconds(static_cast<long>(o.worker_timeout_s * 1000));
   if (!o.quiet)
     std::cerr << "MPI: " << size << " rank(s), " << (size - 1) << " worker rank(s) + " << jobs << " thread(s) on rank 0\n";
   c.progress(true);
+  for (int r = 1; r < size; ++r) lastSeen[r] = clock::now();
+  Outbox outbox;
   auto sendTask = [&](int r) {
-    sendBytes(sweep::encodeTask(c.issue(rankName(r))), r, kTask);
+    outbox.post(sweep::encodeTask(c.issue(rankName(r))), r, kTask);
     lastSeen[r] = clock::now();
   };
   for (;;) {
     bool busy = false;
+    outbox.progress();
     // Messages from the workers.
     for (;;) {
       int flag = 0;
@@ -129,58 +199,53 @@ int root(int size, const SweepCommandOptions& o) {
       lastSeen[r] = clock::now();
       if (st.MPI_TAG == kRequest) {
         recvEmpty(st);
-        if (lost.count(r) || stopRequested().load()) {
-          sendEmpty(r, kStop);
-          stopped.insert(r);
-        } else if (c.hasWork()) {
-          sendTask(r);
-        } else {
-          waiting.insert(r);
-        }
-      } else if (st.MPI_TAG == kHeartbeat) {
-        recvEmpty(st);
+        if (lost.count(r) || stopped.count(r)) continue;  // it stops requesting once it has stop
+        if (c.hasWork() && !stopRequested().load()) sendTask(r);
+        else ++waiting[r];
       } else if (st.MPI_TAG == kResult) {
         const sweep::SweepOutcome out = sweep::decodeOutcome(recvBytes(st));
         c.complete(out, rankName(r));
       } else {
         recvEmpty(st);
+        if (st.MPI_TAG == kBye) bye.insert(r);
       }
     }
     // Silent workers with a run: presumed lost, their runs handed out again.
     for (int r = 1; r < size; ++r) {
-      if (lost.count(r) || stopped.count(r) || c.runsOf(rankName(r)).empty()) continue;
+      if (lost.count(r) || bye.count(r) || c.runsOf(rankName(r)).empty()) continue;
       if (clock::now() - lastSeen[r] > timeout) {
         lost.insert(r);
+        waiting.erase(r);
         for (int idx : c.lose(rankName(r)))
           std::cerr << "\nworker " << rankName(r) << " silent for " << o.worker_timeout_s << " s: run " << idx
                     << " handed out again\n";
       }
     }
-    // Waiting workers and rank 0's own threads get work.
+    // Waiting workers and rank 0's own threads get work (the pool keeps one extra run per thread queued).
     if (!stopRequested().load()) {
-      while (c.hasWork() && !waiting.empty()) {
-        const int r = *waiting.begin();
-        waiting.erase(waiting.begin());
-        sendTask(r);
+      for (auto it = waiting.begin(); it != waiting.end() && c.hasWork();) {
+        sendTask(it->first);
+        if (--it->second == 0) it = waiting.erase(it);
       }
-      while (c.hasWork() && pool.hasFreeSlot()) pool.submit(c.issue("rank 0"));
+      while (c.hasWork() && pool.busy() < 2 * pool.threads()) pool.submit(c.issue("rank 0"));
     }
-    // Stop everyone waiting once nothing is left to hand out (or on Ctrl-C).
+    // Once nothing is left (or on Ctrl-C), every worker gets stop; it finishes what it holds and says bye.
     if (c.allFinished() || stopRequested().load()) {
-      for (int r : waiting) {
-        sendEmpty(r, kStop);
-        stopped.insert(r);
-      }
+      for (int r = 1; r < size; ++r)
+        if (!stopped.count(r) && !lost.count(r)) {
+          outbox.postEmpty(r, kStop, lost.empty() ? 0 : 1);
+          stopped.insert(r);
+        }
       waiting.clear();
     }
     for (const auto& out : pool.take(std::chrono::milliseconds(busy ? 0 : 2))) c.complete(out, "rank 0");
     c.progress();
-    bool everyoneStopped = true;
-    for (int r = 1; r < size; ++r) everyoneStopped = everyoneStopped && (stopped.count(r) || lost.count(r));
-    const bool nothingRunning = c.inflight() == 0 && pool.busy() == 0;
-    // Workers still computing after a Ctrl-C send their outcome, then get stop at their next request.
-    if (everyoneStopped && nothingRunning && (c.allFinished() || stopRequested().load())) break;
+    bool everyoneGone = true;
+    for (int r = 1; r < size; ++r) everyoneGone = everyoneGone && (bye.count(r) || lost.count(r));
+    if (everyoneGone && c.inflight() == 0 && pool.busy() == 0) break;
   }
+  outbox.drain(lost);
+  g_peerLost = lost.empty() ? 0 : 1;
   return finishSweep(ps, c, o);
 }
 
@@ -200,6 +265,12 @@ int runMpi(const SweepCommandOptions& o) {
   } catch (const std::exception& e) {
     std::cerr << "jointwear-cli sweep (" << rankName(rank) << "): error: " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  if (g_peerLost) {
+    if (rank == 0) std::cerr << "a worker rank was lost: leaving without MPI_Finalize (OpenMPI cannot finalize with a dead rank)\n";
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(rc);
   }
   MPI_Finalize();
   return rc;

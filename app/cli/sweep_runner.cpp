@@ -124,8 +124,9 @@ bool Coordinator::complete(const sweep::SweepOutcome& o, const std::string& work
   const bool mine = it != inflight_.end() && it->second == worker;
   if (o.cancelled) {
     if (mine) {
-      db::markRunPending(project_, sweep_id_, o.run_index);
+      db::markRunPending(project_, sweep_id_, o.run_index, true);
       inflight_.erase(it);
+      --attempt_[o.run_index];
       todo_.push_front(o.run_index);
     }
     return false;
@@ -249,7 +250,8 @@ int runLocal(const SweepCommandOptions& o) {
   LocalPool pool(jobs);
   c.progress(true);
   while (!c.allFinished()) {
-    while (!stopRequested().load() && c.hasWork() && pool.hasFreeSlot()) pool.submit(c.issue("local"));
+    // One run per thread queued beyond the running ones: a thread starts its next run while the main thread stores the last.
+    while (!stopRequested().load() && c.hasWork() && pool.busy() < 2 * pool.threads()) pool.submit(c.issue("local"));
     if (c.inflight() == 0) break;  // stopped with nothing running
     for (const auto& out : pool.take(std::chrono::milliseconds(200))) c.complete(out, "local");
     c.progress();

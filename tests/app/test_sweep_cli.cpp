@@ -213,20 +213,25 @@ void TestSweepCli::mpiTwoRanks() {
 void TestSweepCli::mpiKilledWorkerLosesNothingDuplicatesNothing() {
   if (mpirun().isEmpty()) QSKIP("mpirun not installed (openmpi-bin)");
   QTemporaryDir dir;
-  const int n = 8;
+  const int n = 12;
   const QString sweep = writeSweep(dir, n, false), project = dir.filePath("p.jwdb");
-  // Rank 0 only coordinates; rank 1 dies when it receives its 2nd run; rank 2 carries on.
+  // Rank 0 only coordinates; rank 1 (which holds two runs: one computing, one queued) dies when it
+  // receives its 3rd run, i.e. after finishing its 1st: runs 2 and 3 of rank 1 are lost; rank 2 carries on.
   const Ran r = run(mpirun(), {"--oversubscribe", "--enable-recovery", "-n", "3", kCli, "sweep", sweep, "--project", project,
                                "--mpi", "--jobs", "0", "--heartbeat", "0.3", "--worker-timeout", "3"},
-                    {"JW_SWEEP_TEST_KILL_RANK=1", "JW_SWEEP_TEST_KILL_AT_TASK=2"});
+                    {"JW_SWEEP_TEST_KILL_RANK=1", "JW_SWEEP_TEST_KILL_AT_TASK=3"});
   QVERIFY2(r.err.contains("rank 1 silent"), qPrintable(r.out + r.err));
   QVERIFY2(r.out.contains(QString("%1/%1 done, 0 failed").arg(n)), qPrintable(r.out + r.err));
   checkComplete(project, n);
   auto p = jw::db::Project::open(project);
-  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2"), 1);  // re-issued exactly once
-  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 1"), n - 1);
-  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE worker = 'rank 1'"), 1);  // its first run, finished before it died
-  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2 AND worker = 'rank 2'"), 1);
+  // Rank 1 held one or two runs when it died (the second may have finished just before): each of them
+  // was handed out again exactly once, to rank 2, and no other run was handed out twice.
+  const int reissued = int(r.err.count("handed out again"));
+  QVERIFY2(reissued == 1 || reissued == 2, qPrintable(r.err));
+  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2"), reissued);
+  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 1"), n - reissued);
+  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2 AND worker = 'rank 2'"), reissued);
+  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE worker = 'rank 1'"), 3 - reissued);  // finished before it died
 }
 
 QTEST_GUILESS_MAIN(TestSweepCli)

@@ -52,8 +52,8 @@ class TestProjectSchema : public QObject {
   void newProjectIsAtLatestSchemaWithWalAndForeignKeys() {
     QTemporaryDir dir;
     auto p = Project::open(dir.filePath("new.jwdb"));
-    QCOMPARE(Project::latestSchemaVersion(), 2);
-    QCOMPARE(p->schemaVersion(), 2);
+    QCOMPARE(Project::latestSchemaVersion(), 3);
+    QCOMPARE(p->schemaVersion(), 3);
     QCOMPARE(one(*p, "PRAGMA journal_mode").toString(), QString("wal"));
     QCOMPARE(one(*p, "PRAGMA foreign_keys").toInt(), 1);
     QCOMPARE(one(*p, "SELECT count(*) FROM projects").toInt(), 1);
@@ -86,7 +86,7 @@ class TestProjectSchema : public QObject {
       QFAIL("no error");
     } catch (const DbError& e) {
       const QString msg = e.what();
-      QVERIFY2(msg.contains("newer JointWear (schema version 99; this program reads up to 2)"), e.what());
+      QVERIFY2(msg.contains("newer JointWear (schema version 99; this program reads up to 3)"), e.what());
       QVERIFY(msg.contains("not changed"));
     }
     QCOMPARE(fileHash(path), before);
@@ -119,7 +119,7 @@ class TestProjectSchema : public QObject {
     const QByteArray v1 = fileHash(path);
 
     auto p = Project::open(path);
-    QCOMPARE(p->schemaVersion(), 2);
+    QCOMPARE(p->schemaVersion(), 3);
     QCOMPARE(p->backupPath(), path + ".v1.bak");
     QCOMPARE(fileHash(p->backupPath()), v1);  // the copy is the file as it was
     QCOMPARE(one(*p, "SELECT name FROM studies").toString(), QString("kept"));
