@@ -22,6 +22,7 @@ class NormalContactLaw {
   double foundationStiffness_Npm3() const { return kf_; }  // N/m^3 (foundation models)
   double effectiveModulus_Pa() const { return Estar_; }   // E* (or E*_w) of Hertz-type models
   double dampingFactor() const { return chi_; }
+  double ballRadius_m() const { return R1_; }
   bool isFoundation() const {
     return elastic_ == ElasticModel::ElasticFoundation || elastic_ == ElasticModel::CoatingFoundation;
   }

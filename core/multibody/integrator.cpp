@@ -89,6 +89,13 @@ void Integrator::initialiseContactStates(const State& y) {
 bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<double>& sampleTimes,
                            const SampleFn& onSample, const ProgressFn& onProgress) {
   if (static_cast<int>(inContact_.size()) != sys_.clearanceCount()) initialiseContactStates(y);
+  if (!energyStartSet_) {
+    timeStart_ = t;
+    kineticStart_ = sys_.kineticEnergy_J(y);
+    potentialStart_ = sys_.potentialEnergy_J(y);
+    energyStart_ = kineticStart_ + potentialStart_ + sys_.contactElasticEnergy_J(y);
+    energyStartSet_ = true;
+  }
   long& nEval = stats_.rhs_evaluations;
   auto rhs = [&](const State& x, State& dxdt, double tt) {
     ++nEval;
@@ -115,9 +122,11 @@ bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<d
     if (stepper.try_step(rhs, y, dydt, tNew, ynew, dydtnew, dt) != odeint::success) {
       ++stats_.rejected_steps;
       dt_ = dt;
-      if (dt_ < 1e-15 * std::max(1.0, std::abs(t)))
-        throw std::runtime_error("step size underflow at t = " + std::to_string(t) +
-                                 " s: the contact is too stiff for the tolerance, or the state diverged");
+      if (dt_ < set_.min_step_s)
+        throw std::runtime_error("diverged or too stiff at t = " + std::to_string(t) + " s: the step size fell below " +
+                                 std::to_string(set_.min_step_s) +
+                                 " s (the contact is too stiff for the explicit integrator at this tolerance: soften "
+                                 "the contact, loosen the tolerance or raise the impact-velocity floor)");
       continue;
     }
     ++stats_.steps;
@@ -198,6 +207,12 @@ bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<d
         ++stats_.contact_separations;
       }
       events_.push_back({t, kEvent, inContact_[kEvent], rate});
+      const double span = t - timeStart_;
+      if (events_.size() > 1000 && events_.size() > set_.max_event_rate_per_s * span)
+        throw std::runtime_error("stopped at t = " + std::to_string(t) + " s: " + std::to_string(events_.size()) +
+                                 " contact events in " + std::to_string(span) +
+                                 " s (the ball chatters faster than the model can resolve: the clearance is too small "
+                                 "for the contact stiffness and speed)");
       rhs(y, dydt, t);  // restart: the stepper's FSAL derivative belongs to the cut step
     } else {
       y.swap(ynew);
@@ -213,14 +228,39 @@ bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<d
       ++stats_.projections;
       rhs(y, dydt, t);
     }
-    for (int k = 0; k < nc; ++k) gOld[k] = sys_.penetration_m(y, k);
+    for (int k = 0; k < nc; ++k) {
+      gOld[k] = sys_.penetration_m(y, k);
+      const double limit = set_.max_penetration_fraction * sys_.contactLaw(k).ballRadius_m();
+      if (gOld[k] > limit)
+        throw std::runtime_error("diverged at t = " + std::to_string(t) + " s: the penetration of clearance joint " +
+                                 std::to_string(k) + " reached " + std::to_string(gOld[k]) + " m, over " +
+                                 std::to_string(set_.max_penetration_fraction * 100) +
+                                 " % of the ball radius (the contact is far too soft for the loads, or unstable)");
+    }
 
-    if (onProgress && ++stepsSinceProgress >= 200) {
+    if (++stepsSinceProgress >= 200) {
       stepsSinceProgress = 0;
-      if (!onProgress(t)) return false;
+      checkDivergence(y, t);
+      if (onProgress && !onProgress(t)) return false;
     }
   }
   return true;
+}
+
+void Integrator::checkDivergence(const State& y, double t) const {
+  // Energy balance: (T + V + U) - (T + V + U)_start must equal the work of the
+  // driver, damping, friction and applied loads.
+  const double* W = &y[sys_.workOffset()];
+  const double E = sys_.kineticEnergy_J(y) + sys_.potentialEnergy_J(y) + sys_.contactElasticEnergy_J(y);
+  const double work = W[kWorkDriver] + W[kWorkDamping] + W[kWorkFriction] + W[kWorkGuideFriction] + W[kWorkApplied];
+  const double err = std::abs(E - energyStart_ - work);
+  // The scale leaves out the absolute potential energy, which depends on where the origin is.
+  const double scale = std::max({sys_.kineticEnergy_J(y), kineticStart_, std::abs(sys_.potentialEnergy_J(y) - potentialStart_),
+                                 std::abs(W[kWorkDriver]), std::abs(W[kWorkFriction]), std::abs(W[kWorkDamping]),
+                                 std::abs(W[kWorkApplied]), 1e-9});
+  if (err > set_.max_energy_error_fraction * scale)
+    throw std::runtime_error("diverged at t = " + std::to_string(t) + " s: the energy balance is off by " +
+                             std::to_string(err) + " J of " + std::to_string(scale) + " J (the integration is unstable)");
 }
 
 }  // namespace jw::mb

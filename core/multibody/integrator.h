@@ -26,6 +26,15 @@ struct IntegratorSettings {
   double initial_step_s = 1e-6;
   double projection_tolerance = 1e-10;  // project when any position constraint error exceeds this (m or rad)
   double event_time_tolerance_s = 1e-12;
+  // Divergence guards: a step below min_step_s (the contact is too stiff for an
+  // explicit method at this tolerance), a penetration beyond this fraction of
+  // the ball radius (outside any contact model's validity), or an energy
+  // balance off by more than this fraction of the largest energy term.
+  double min_step_s = 1e-10;
+  double max_penetration_fraction = 0.1;
+  double max_energy_error_fraction = 0.5;
+  // Chatter beyond resolution: more contact events per simulated second than this.
+  double max_event_rate_per_s = 1e5;
   long max_steps = 100'000'000;
 };
 
@@ -75,6 +84,9 @@ class Integrator {
   IntegrationStats stats_;
   std::vector<ContactEvent> events_;
   double dt_;
+  double energyStart_ = 0.0, kineticStart_ = 0.0, potentialStart_ = 0.0, timeStart_ = 0.0;
+  bool energyStartSet_ = false;
+  void checkDivergence(const State& y, double t) const;
 };
 
 }  // namespace jw::mb
