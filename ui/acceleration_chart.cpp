@@ -1,11 +1,21 @@
 #include "ui/acceleration_chart.h"
 
+#include <QAreaSeries>
 #include <QChart>
+#include <QFileInfo>
 #include <QGraphicsLayout>
+#include <QGraphicsLineItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
+#include <QMouseEvent>
+#include <QPainter>
 #include <QPen>
+#include <QSvgGenerator>
 #include <QValueAxis>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -42,55 +52,386 @@ AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   setFrameShape(QFrame::NoFrame);
   setBackgroundBrush(chart->backgroundBrush());
-  setRubberBand(QChartView::RectangleRubberBand);
+  setRubberBand(QChartView::HorizontalRubberBand);
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+
+  cursorLine_ = new QGraphicsLineItem(chart);
+  cursorLine_->setPen(QPen(QColor(60, 60, 60, 160), 1.0, Qt::DashLine));
+  cursorLine_->setZValue(20);
+  cursorLine_->hide();
+  readoutBox_ = new QGraphicsRectItem(chart);
+  readoutBox_->setBrush(QColor(255, 255, 255, 225));
+  readoutBox_->setPen(QPen(QColor(150, 150, 150)));
+  readoutBox_->setZValue(21);
+  readoutBox_->hide();
+  readoutText_ = new QGraphicsSimpleTextItem(readoutBox_);
+  QFont f = readoutText_->font();
+  f.setPointSizeF(f.pointSizeF() - 0.5);
+  readoutText_->setFont(f);
+  connect(axisAngle_, &QValueAxis::rangeChanged, this, [this](qreal lo, qreal hi) {
+    updateCursorGraphics();
+    emit angleRangeChanged(lo, hi);
+  });
 }
 
 void AccelerationChart::setTitle(const QString& title) { chart()->setTitle(title); }
+void AccelerationChart::setValueAxisTitle(const QString& title) { axisAccel_->setTitleText(title); }
 
-void AccelerationChart::addCurve(const AccelerationCurve& curve) {
+QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
+  const size_t n = std::min(curve.crankAngle_deg.size(), curve.accel_mps2.size());
+  lastBand_ = nullptr;
   auto* series = new QLineSeries;
   series->setName(curve.name);
   QList<QPointF> points;
-  const size_t n = std::min(curve.crankAngle_deg.size(), curve.accel_mps2.size());
   points.reserve(static_cast<qsizetype>(n));
   for (size_t i = 0; i < n; ++i) points.append(QPointF(curve.crankAngle_deg[i], curve.accel_mps2[i]));
   series->replace(points);
+
+  if (curve.spread.size() == n && n > 0) {
+    // The band first, so the line is drawn over it.
+    auto* upper = new QLineSeries;
+    auto* lower = new QLineSeries;
+    for (size_t i = 0; i < n; ++i) {
+      upper->append(curve.crankAngle_deg[i], curve.accel_mps2[i] + curve.spread[i]);
+      lower->append(curve.crankAngle_deg[i], curve.accel_mps2[i] - curve.spread[i]);
+    }
+    auto* band = new QAreaSeries(upper, lower);
+    band->setName(curve.name + tr(" ±1σ between trials"));
+    QColor fill = curve.colour.isValid() ? curve.colour : QColor(120, 120, 200);
+    fill.setAlpha(60);
+    band->setBrush(fill);
+    band->setPen(Qt::NoPen);
+    chart()->addSeries(band);
+    lastBand_ = band;
+    band->attachAxis(axisAngle_);
+    band->attachAxis(axisAccel_);
+  }
   chart()->addSeries(series);
   series->attachAxis(axisAngle_);
   series->attachAxis(axisAccel_);
   QPen pen = series->pen();  // the theme's colour, unless the caller chose one
   if (curve.colour.isValid()) pen.setColor(curve.colour);
-  pen.setWidthF(2.0);
+  pen.setWidthF(curve.width);
   if (curve.dashed) pen.setStyle(Qt::DashLine);
   series->setPen(pen);
   fitAxes();
+  return series;
 }
 
-void AccelerationChart::clearCurves() {
-  chart()->removeAllSeries();
+void AccelerationChart::appendPoints(QLineSeries* series, const QList<QPointF>& points, bool replace) {
+  if (!series) return;
+  if (replace) series->replace(points);
+  else series->append(points);
+  // Refit only when a new point leaves the value range (fitting walks every series).
+  for (const QPointF& p : points)
+    if (std::isfinite(p.y()) && (p.y() < axisAccel_->min() || p.y() > axisAccel_->max())) {
+      fitAxes();
+      break;
+    }
+}
+
+void AccelerationChart::setCurves(const std::vector<std::pair<QString, AccelerationCurve>>& curves) {
+  auto drop = [this](const Keyed& k) {
+    for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(k.line), static_cast<QAbstractSeries*>(k.band)}) {
+      if (!s) continue;
+      chart()->removeSeries(s);
+      delete s;
+    }
+  };
+  // The first curve is the reference: if it changes, everything is redrawn so it stays first.
+  const bool sameFirst = !keyed_.empty() && !curves.empty() && keyed_.front().key == curves.front().first;
+  if (!sameFirst) {
+    for (const Keyed& k : keyed_) drop(k);
+    keyed_.clear();
+  }
+  // Otherwise only what changed: curves no longer wanted go, new ones are added.
+  std::vector<Keyed> kept;
+  for (const Keyed& k : keyed_) {
+    const bool wanted = std::any_of(curves.begin(), curves.end(), [&](const auto& c) { return c.first == k.key; });
+    if (wanted) kept.push_back(k);
+    else drop(k);
+  }
+  keyed_ = std::move(kept);
+  for (const auto& [key, curve] : curves) {
+    const bool shown = std::any_of(keyed_.begin(), keyed_.end(), [&](const Keyed& k) { return k.key == key; });
+    if (shown) continue;
+    QLineSeries* line = addCurve(decimatedForDisplay(curve));
+    keyed_.push_back({key, line, lastBand_});
+  }
   fitAxes();
 }
 
-int AccelerationChart::curveCount() const { return static_cast<int>(chart()->series().size()); }
+AccelerationCurve AccelerationChart::decimatedForDisplay(const AccelerationCurve& c, int maxPoints) {
+  const size_t n = std::min(c.crankAngle_deg.size(), c.accel_mps2.size());
+  if (n <= static_cast<size_t>(maxPoints) || maxPoints < 6) return c;
+  AccelerationCurve out = c;
+  out.crankAngle_deg.clear();
+  out.accel_mps2.clear();
+  out.spread.clear();
+  const bool spread = c.spread.size() == n;
+  const size_t buckets = static_cast<size_t>(maxPoints) / 3;
+  for (size_t b = 0; b < buckets; ++b) {
+    const size_t lo = b * n / buckets, hi = std::max(lo + 1, (b + 1) * n / buckets);
+    size_t imin = lo, imax = lo;
+    for (size_t i = lo; i < hi; ++i) {
+      if (c.accel_mps2[i] < c.accel_mps2[imin]) imin = i;
+      if (c.accel_mps2[i] > c.accel_mps2[imax]) imax = i;
+    }
+    std::vector<size_t> pick{lo, imin, imax};
+    std::sort(pick.begin(), pick.end());
+    pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+    for (size_t i : pick) {
+      out.crankAngle_deg.push_back(c.crankAngle_deg[i]);
+      out.accel_mps2.push_back(c.accel_mps2[i]);
+      if (spread) out.spread.push_back(c.spread[i]);
+    }
+  }
+  out.crankAngle_deg.push_back(c.crankAngle_deg[n - 1]);
+  out.accel_mps2.push_back(c.accel_mps2[n - 1]);
+  if (spread) out.spread.push_back(c.spread[n - 1]);
+  return out;
+}
+
+void AccelerationChart::clearCurves() {
+  keyed_.clear();
+  chart()->removeAllSeries();
+  readout_.clear();
+  fitAxes();
+  updateCursorGraphics();
+}
+
+int AccelerationChart::curveCount() const {
+  int n = 0;
+  for (QAbstractSeries* s : chart()->series()) n += qobject_cast<QLineSeries*>(s) != nullptr;
+  return n;
+}
+
+QLineSeries* AccelerationChart::curve(int i) const {
+  int n = 0;
+  for (QAbstractSeries* s : chart()->series())
+    if (auto* l = qobject_cast<QLineSeries*>(s)) {
+      if (n == i) return l;
+      ++n;
+    }
+  return nullptr;
+}
 
 void AccelerationChart::fitAxes() {
+  const double x0 = axisAngle_->min(), x1 = axisAngle_->max();
   double lo = 0.0, hi = 0.0;
   bool any = false;
-  for (QAbstractSeries* s : chart()->series()) {
-    for (const QPointF& p : static_cast<QLineSeries*>(s)->points()) {
-      if (!std::isfinite(p.y())) continue;
+  auto take = [&](const QList<QPointF>& pts) {
+    for (const QPointF& p : pts) {
+      if (!std::isfinite(p.y()) || p.x() < x0 || p.x() > x1) continue;
       lo = any ? std::min(lo, p.y()) : p.y();
       hi = any ? std::max(hi, p.y()) : p.y();
       any = true;
     }
+  };
+  for (QAbstractSeries* s : chart()->series()) {
+    if (auto* l = qobject_cast<QLineSeries*>(s)) take(l->points());
+    if (auto* a = qobject_cast<QAreaSeries*>(s)) {
+      take(a->upperSeries()->points());
+      if (a->lowerSeries()) take(a->lowerSeries()->points());
+    }
   }
   if (!any || hi <= lo) {
-    axisAccel_->setRange(-1.0, 1.0);
+    axisAccel_->setRange(any ? lo - 1.0 : -1.0, any ? hi + 1.0 : 1.0);
     return;
   }
   const double pad = 0.08 * (hi - lo);
   axisAccel_->setRange(lo - pad, hi + pad);
   axisAccel_->applyNiceNumbers();
+}
+
+void AccelerationChart::setAngleRange(double from, double to) {
+  if (to - from < 0.5) {
+    const double mid = 0.5 * (from + to);
+    from = mid - 0.25;
+    to = mid + 0.25;
+  }
+  const double span = to - from;
+  if (from < 0.0) from = 0.0, to = std::min(360.0, span);
+  if (to > 360.0) to = 360.0, from = std::max(0.0, 360.0 - span);
+  axisAngle_->setRange(from, to);
+  const double width = to - from;
+  axisAngle_->setTickCount(width > 200 ? 9 : width > 60 ? 7 : 6);
+  axisAngle_->setLabelFormat(width > 20 ? "%.0f" : "%.1f");
+  fitAxes();
+}
+
+void AccelerationChart::zoomToAngles(double from_deg, double to_deg) { setAngleRange(from_deg, to_deg); }
+void AccelerationChart::resetZoom() { setAngleRange(0.0, 360.0); }
+void AccelerationChart::panByAngle(double d) { setAngleRange(axisAngle_->min() + d, axisAngle_->max() + d); }
+double AccelerationChart::visibleFrom_deg() const { return axisAngle_->min(); }
+double AccelerationChart::visibleTo_deg() const { return axisAngle_->max(); }
+
+namespace {
+// Value of a polyline at x by linear interpolation between its points (display only).
+bool valueAt(const QList<QPointF>& pts, double x, double& y) {
+  if (pts.size() < 1) return false;
+  auto it = std::lower_bound(pts.begin(), pts.end(), x, [](const QPointF& p, double v) { return p.x() < v; });
+  if (it == pts.end()) {
+    if (x - pts.back().x() > 2.0) return false;
+    y = pts.back().y();
+    return true;
+  }
+  if (it == pts.begin()) {
+    if (it->x() - x > 2.0) return false;
+    y = it->y();
+    return true;
+  }
+  const QPointF b = *it, a = *(it - 1);
+  const double f = b.x() > a.x() ? (x - a.x()) / (b.x() - a.x()) : 0.0;
+  y = a.y() + f * (b.y() - a.y());
+  return true;
+}
+}  // namespace
+
+void AccelerationChart::setCursorAngle(double angle_deg) {
+  cursorAngle_ = angle_deg;
+  readout_.clear();
+  if (angle_deg >= 0.0) {
+    readout_ << QStringLiteral("θ = %1°").arg(angle_deg, 0, 'f', 1);
+    for (QAbstractSeries* s : chart()->series()) {
+      auto* l = qobject_cast<QLineSeries*>(s);
+      if (!l || !l->isVisible()) continue;
+      double y = 0.0;
+      if (valueAt(l->points(), angle_deg, y)) readout_ << QStringLiteral("%1: %2").arg(l->name()).arg(y, 0, 'f', 4);
+    }
+  }
+  updateCursorGraphics();
+  emit cursorMoved(angle_deg);
+}
+
+void AccelerationChart::updateCursorGraphics() {
+  if (!cursorLine_) return;
+  const QRectF area = chart()->plotArea();
+  if (cursorAngle_ < axisAngle_->min() || cursorAngle_ > axisAngle_->max() || area.isEmpty()) {
+    cursorLine_->hide();
+    readoutBox_->hide();
+    return;
+  }
+  const double x = chart()->mapToPosition(QPointF(cursorAngle_, axisAccel_->min())).x();
+  cursorLine_->setLine(x, area.top(), x, area.bottom());
+  cursorLine_->show();
+  readoutText_->setText(readout_.join('\n'));
+  const QRectF tb = readoutText_->boundingRect();
+  readoutText_->setPos(5, 3);
+  QRectF box(0, 0, tb.width() + 10, tb.height() + 6);
+  double bx = x + 10;
+  if (bx + box.width() > area.right()) bx = x - 10 - box.width();
+  readoutBox_->setRect(box);
+  readoutBox_->setPos(bx, area.top() + 6);
+  readoutBox_->show();
+}
+
+void AccelerationChart::mouseMoveEvent(QMouseEvent* e) {
+  if (panning_) {
+    const QPointF now = e->position();
+    const double perPixel = (axisAngle_->max() - axisAngle_->min()) / std::max(1.0, chart()->plotArea().width());
+    panByAngle(-(now.x() - panLast_.x()) * perPixel);
+    panLast_ = now;
+    e->accept();
+    return;
+  }
+  const QRectF area = chart()->plotArea();
+  if (area.contains(e->position())) setCursorAngle(chart()->mapToValue(e->position()).x());
+  QChartView::mouseMoveEvent(e);
+}
+
+void AccelerationChart::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier))) {
+    panning_ = true;
+    panLast_ = e->position();
+    e->accept();
+    return;
+  }
+  if (e->button() == Qt::RightButton) {  // no rubber-band zoom-out: right click is for menus
+    e->accept();
+    return;
+  }
+  QChartView::mousePressEvent(e);
+}
+
+void AccelerationChart::mouseReleaseEvent(QMouseEvent* e) {
+  if (panning_) {
+    panning_ = false;
+    e->accept();
+    return;
+  }
+  if (e->button() == Qt::RightButton) {
+    e->accept();
+    return;
+  }
+  QChartView::mouseReleaseEvent(e);  // rubber band: zooms the angle axis
+  fitAxes();
+}
+
+void AccelerationChart::mouseDoubleClickEvent(QMouseEvent* e) {
+  resetZoom();
+  e->accept();
+}
+
+void AccelerationChart::wheelEvent(QWheelEvent* e) {
+  const double factor = e->angleDelta().y() > 0 ? 0.8 : 1.25;
+  const double c = chart()->mapToValue(e->position()).x();
+  const double lo = axisAngle_->min(), hi = axisAngle_->max();
+  setAngleRange(c - (c - lo) * factor, c + (hi - c) * factor);
+  e->accept();
+}
+
+void AccelerationChart::keyPressEvent(QKeyEvent* e) {
+  const double span = axisAngle_->max() - axisAngle_->min();
+  switch (e->key()) {
+    case Qt::Key_Left: panByAngle(-0.1 * span); break;
+    case Qt::Key_Right: panByAngle(0.1 * span); break;
+    case Qt::Key_Plus: case Qt::Key_Equal: setAngleRange(axisAngle_->min() + 0.1 * span, axisAngle_->max() - 0.1 * span); break;
+    case Qt::Key_Minus: setAngleRange(axisAngle_->min() - 0.125 * span, axisAngle_->max() + 0.125 * span); break;
+    case Qt::Key_Home: resetZoom(); break;
+    default: QChartView::keyPressEvent(e); return;
+  }
+  e->accept();
+}
+
+void AccelerationChart::resizeEvent(QResizeEvent* e) {
+  QChartView::resizeEvent(e);
+  updateCursorGraphics();
+}
+
+bool AccelerationChart::exportPng(const QString& path, QString* error) {
+  const QImage img = grab().toImage();
+  if (img.isNull() || !img.save(path, "PNG")) {
+    if (error) *error = tr("Cannot write %1").arg(path);
+    return false;
+  }
+  return true;
+}
+
+bool AccelerationChart::exportSvg(const QString& path, QString* error) {
+  QSvgGenerator gen;
+  gen.setFileName(path);
+  gen.setSize(size());
+  gen.setViewBox(QRect(QPoint(0, 0), size()));
+  gen.setTitle(chart()->title());
+  gen.setDescription(QStringLiteral("JointWear chart"));
+  QPainter painter;
+  if (!painter.begin(&gen)) {
+    if (error) *error = tr("Cannot write %1").arg(path);
+    return false;
+  }
+  const bool cursorShown = cursorLine_->isVisible();
+  cursorLine_->hide();
+  readoutBox_->hide();
+  render(&painter);
+  painter.end();
+  if (cursorShown) updateCursorGraphics();
+  if (!QFileInfo(path).exists() || QFileInfo(path).size() == 0) {
+    if (error) *error = tr("Cannot write %1").arg(path);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace jw::ui

@@ -1,6 +1,21 @@
 #include "ui/main_window.h"
 
 #include <QAction>
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QInputDialog>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMimeData>
+#include <QSettings>
+#include <QStandardItemModel>
+#include <QTabWidget>
+#include <QTimer>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
+#include <QElapsedTimer>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -20,8 +35,17 @@
 #include <vtkPolyData.h>
 #include <vtkVersion.h>
 
+#include "db/comparison_store.h"
+#include "db/default_project.h"
+#include "db/measured_import.h"
+#include "db/project_items.h"
+#include "db/study_store.h"
 #include "jw/version.h"
 #include "ui/acceleration_chart.h"
+#include "ui/comparison_view.h"
+#include "ui/import_dialog.h"
+#include "ui/run_panel.h"
+#include "ui/study_form.h"
 #include "ui/log_panel.h"
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
@@ -40,18 +64,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(QStringLiteral("JointWear"));
   setObjectName(QStringLiteral("MainWindow"));
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  setAcceptDrops(true);
 
-  chart_ = new AccelerationChart;
-  chart_->setObjectName(QStringLiteral("accelerationChart"));
+  comparison_ = new ComparisonView;
+  comparison_->setObjectName(QStringLiteral("comparisonView"));
   shellView_ = new VtkView;
   shellView_->setObjectName(QStringLiteral("shellView"));
   splitter_ = new QSplitter(Qt::Horizontal);
   splitter_->setObjectName(QStringLiteral("centralSplitter"));
   splitter_->setChildrenCollapsible(false);
-  splitter_->addWidget(chart_);
+  splitter_->addWidget(comparison_);
   splitter_->addWidget(shellView_);
-  splitter_->setStretchFactor(0, 1);
-  splitter_->setStretchFactor(1, 1);
+  splitter_->setStretchFactor(0, 3);
+  splitter_->setStretchFactor(1, 2);
   setCentralWidget(splitter_);
 
   treeModel_ = new ProjectTreeModel(this);
@@ -62,11 +87,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tree_->header()->setStretchLastSection(true);
   tree_->setUniformRowHeights(true);
   tree_->setAnimated(true);
+  tree_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(tree_, &QWidget::customContextMenuRequested, this, &MainWindow::treeContextMenu);
+  connect(treeModel_, &QStandardItemModel::itemChanged, this, &MainWindow::onTreeItemChanged);
   auto* treeDock = new QDockWidget(tr("Project"), this);
   treeDock->setObjectName(QStringLiteral("projectDock"));
   treeDock->setWidget(tree_);
   treeDock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
   addDockWidget(Qt::LeftDockWidgetArea, treeDock);
+
+  studyForm_ = new StudyForm;
+  studyForm_->setObjectName(QStringLiteral("studyForm"));
+  auto* formDock = new QDockWidget(tr("Study"), this);
+  formDock->setObjectName(QStringLiteral("studyDock"));
+  formDock->setWidget(studyForm_);
+  addDockWidget(Qt::LeftDockWidgetArea, formDock);
+  tabifyDockWidget(treeDock, formDock);
+  treeDock->raise();
+  connect(studyForm_, &StudyForm::storeRequested, this, [this](const QString& name, const QByteArray& json) {
+    if (!session_) return;
+    try {
+      const qint64 id = jw::db::addStudy(session_->project(), name, json, tr("edited in the study form"));
+      log_->append(tr("Stored study %1 \"%2\"").arg(id).arg(name));
+      refreshTree();
+    } catch (const std::exception& e) {
+      log_->append(tr("Cannot store the study: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
+    }
+  });
 
   log_ = new LogPanel;
   log_->setObjectName(QStringLiteral("logPanel"));
@@ -76,6 +123,34 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   logDock->setAllowedAreas(Qt::BottomDockWidgetArea | Qt::TopDockWidgetArea);
   addDockWidget(Qt::BottomDockWidgetArea, logDock);
 
+  comparisonPool_.setMaxThreadCount(1);
+  queue_ = new RunQueue(this);
+  runPanel_ = new RunPanel(queue_);
+  runPanel_->setObjectName(QStringLiteral("runPanel"));
+  auto* runDock = new QDockWidget(tr("Runs"), this);
+  runDock->setObjectName(QStringLiteral("runDock"));
+  runDock->setWidget(runPanel_);
+  runDock->setAllowedAreas(Qt::BottomDockWidgetArea | Qt::TopDockWidgetArea);
+  addDockWidget(Qt::BottomDockWidgetArea, runDock);
+  splitDockWidget(logDock, runDock, Qt::Horizontal);
+  connect(queue_, &RunQueue::jobFinished, this, &MainWindow::onRunFinished);
+  connect(queue_, &RunQueue::jobAdded, this, [this](int row) {
+    log_->append(tr("Queued %1").arg(queue_->job(row).name));
+  });
+  auto* liveTimer = new QTimer(this);
+  liveTimer->setInterval(250);
+  connect(liveTimer, &QTimer::timeout, this, &MainWindow::pollLive);
+  liveTimer->start();
+
+  connect(comparison_, &ComparisonView::saveComparisonRequested, this, [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Save Comparison"), tr("Name:"), QLineEdit::Normal,
+                                               tr("Comparison %1").arg(QDateTime::currentDateTime().toString("yyyy-MM-dd HH:mm")), &ok);
+    if (ok && !name.isEmpty()) saveComparison(name);
+  });
+  connect(comparison_->accelerationChart(), &AccelerationChart::angleRangeChanged, this, [this] { saveViewSettings(); });
+  connect(comparison_->tabs(), &QTabWidget::currentChanged, this, [this] { saveViewSettings(); });
+
   projectLabel_ = new QLabel;
   projectLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   statusBar()->addPermanentWidget(projectLabel_);
@@ -83,12 +158,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildMenus();
   resize(1440, 900);
   resizeDocks({treeDock}, {320}, Qt::Horizontal);
-  resizeDocks({logDock}, {150}, Qt::Vertical);
+  resizeDocks({logDock}, {190}, Qt::Vertical);
 
   connect(tree_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& idx) {
-    if (idx.isValid()) statusBar()->showMessage(idx.data(Qt::ToolTipRole).toString().isEmpty()
-                                                    ? idx.data().toString()
-                                                    : idx.data(Qt::ToolTipRole).toString(), 8000);
+    if (!idx.isValid()) return;
+    statusBar()->showMessage(idx.data(Qt::ToolTipRole).toString().isEmpty() ? idx.data().toString()
+                                                                            : idx.data(Qt::ToolTipRole).toString(),
+                             8000);
+    const int kind = idx.data(ProjectTreeModel::KindRole).toInt();
+    if (!session_ || (kind != ProjectTreeModel::StudyKind && kind != ProjectTreeModel::SchemeKind)) return;
+    const QModelIndex studyIdx = kind == ProjectTreeModel::StudyKind ? idx : idx.parent();
+    const qint64 studyId = studyIdx.data(ProjectTreeModel::IdRole).toLongLong();
+    try {
+      studyForm_->setStudy(studyId, studyIdx.data().toString(), jw::db::loadStudyJson(session_->project(), studyId));
+    } catch (const std::exception& e) {
+      log_->append(QString::fromStdString(e.what()), LogPanel::Level::Error);
+    }
   });
 
   log_->append(tr("JointWear %1 (Qt %2, VTK %3)").arg(QLatin1String(jw::kVersion), QLatin1String(qVersion()),
@@ -96,7 +181,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr("Ready"));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // Workers stop within one solver step; wait for them before the project closes.
+  delete queue_;
+  queue_ = nullptr;
+  comparisonPool_.waitForDone();
+}
+
+AccelerationChart* MainWindow::accelerationChart() const { return comparison_->accelerationChart(); }
 
 void MainWindow::buildMenus() {
   QStyle* st = style();
@@ -115,8 +207,23 @@ void MainWindow::buildMenus() {
                                        &MainWindow::saveAsDialog);
   saveAsAct->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
+  QAction* importAct = file->addAction(tr("&Import Measured Data…"), this, [this] { importDialog(); });
+  importAct->setObjectName(QStringLiteral("importAction"));
+  importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  file->addSeparator();
   QAction* quitAct = file->addAction(tr("&Quit"), this, &QWidget::close);
   quitAct->setShortcut(QKeySequence::Quit);
+
+  QMenu* simMenu = menuBar()->addMenu(tr("&Simulation"));
+  QAction* runAll = simMenu->addAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Run &All Schemes"), this,
+                                       [this] { runAllSchemes(); });
+  runAll->setObjectName(QStringLiteral("runAllAction"));
+  runAll->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  QAction* cancelAll = simMenu->addAction(st->standardIcon(QStyle::SP_MediaStop), tr("&Cancel All Runs"), queue_,
+                                          &RunQueue::cancelAll);
+  simMenu->addSeparator();
+  simMenu->addAction(tr("&Save Comparison…"), comparison_, &ComparisonView::saveComparisonRequested);
+  simMenu->addAction(tr("&Zoom 120–240°"), comparison_, &ComparisonView::zoomToDeadCentreRange);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
@@ -134,6 +241,10 @@ void MainWindow::buildMenus() {
   tools->addAction(newAct);
   tools->addAction(openAct);
   tools->addAction(saveAsAct);
+  tools->addSeparator();
+  tools->addAction(importAct);
+  tools->addAction(runAll);
+  tools->addAction(cancelAll);
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -162,59 +273,444 @@ void MainWindow::rebuildRecentMenu() {
 bool MainWindow::openProject(const QString& path, bool createIfMissing, QString* error) {
   QString why;
   const bool existed = QFileInfo::exists(path);
+  saveViewSettings();
+  // Runs of the old project stop first: their workers hold its connections.
+  queue_->setProjectPath(QString());
   auto next = ProjectSession::open(path, createIfMissing, &why);
   if (!next) {
+    if (session_) queue_->setProjectPath(session_->path());
     log_->append(why, LogPanel::Level::Error);
     statusBar()->showMessage(tr("Could not open %1").arg(path), 8000);
     if (error) *error = why;
     return false;
   }
   session_ = std::move(next);
+  queue_->setProjectPath(session_->path());
   addRecentProject(session_->path());
   log_->append(existed ? tr("Opened project %1").arg(session_->path())
                        : tr("Created project %1 with the reference study").arg(session_->path()));
   showProject();
+  if (!existed && autoRun_) {
+    log_->append(tr("New project: running the study's schemes once so the chart shows the clearance curves"));
+    runAllSchemes();
+  }
   return true;
 }
 
+qint64 MainWindow::firstStudyId() const {
+  if (!session_) return 0;
+  const auto studies = jw::db::listItems(session_->project(), jw::db::ItemKind::Study);
+  return studies.empty() ? 0 : studies.front().id;
+}
+
 void MainWindow::showProject() {
+  const QString name = QFileInfo(session_->path()).fileName();
+  setWindowTitle(tr("%1 — JointWear").arg(name));
+  setWindowFilePath(session_->path());
+  projectLabel_->setText(session_->path());
+  try {
+    selection_ = defaultSelection(session_->project());
+  } catch (const std::exception& e) {
+    selection_ = {};
+    log_->append(tr("Cannot read the project: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
+  }
+  restoreViewSettings();
+  refreshTree();
+  refreshComparison();
+  statusBar()->showMessage(tr("Project %1 open").arg(name), 5000);
+}
+
+void MainWindow::refreshTree() {
+  if (!session_) return;
   ProjectOutline outline;
   try {
     outline = session_->outline();
   } catch (const std::exception& e) {
     log_->append(tr("Cannot read the project: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
   }
+  fillingTree_ = true;
   treeModel_->setOutline(outline);
+  // Simulations and experiments carry a check box: checked = shown in the comparison.
+  for (int g = 0; g < treeModel_->rowCount(); ++g) {
+    QStandardItem* group = treeModel_->item(g);
+    for (int r = 0; r < group->rowCount(); ++r) {
+      QStandardItem* it = group->child(r);
+      const int kind = it->data(ProjectTreeModel::KindRole).toInt();
+      const qint64 id = it->data(ProjectTreeModel::IdRole).toLongLong();
+      if (kind == ProjectTreeModel::SimulationKind) {
+        it->setCheckable(true);
+        const bool on = std::find(selection_.simulationIds.begin(), selection_.simulationIds.end(), id) !=
+                        selection_.simulationIds.end();
+        it->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+      } else if (kind == ProjectTreeModel::ExperimentKind) {
+        it->setCheckable(true);
+        it->setCheckState(selection_.experimentId == id ? Qt::Checked : Qt::Unchecked);
+      }
+    }
+  }
+  fillingTree_ = false;
   tree_->expandAll();
-
-  const QString name = QFileInfo(session_->path()).fileName();
-  setWindowTitle(tr("%1 — JointWear").arg(name));
-  setWindowFilePath(session_->path());
-  projectLabel_->setText(session_->path());
-
-  // The first study drives what is shown until simulations exist.
-  const StudyOutline* study = outline.studies.empty() ? nullptr : &outline.studies.front();
-  const double rpm = study && study->crankSpeed_rpm > 0 ? study->crankSpeed_rpm : 60.0;
-  const double omega_radps = rpm * 2.0 * std::numbers::pi / 60.0;
-  chart_->clearCurves();
-  // The closed form's default geometry is the reference platform's.
-  chart_->addCurve(idealAccelerationCurve(jw::rssp::RsspGeometry{}, omega_radps));
-  chart_->setTitle(tr("Slider acceleration — %1, %2 r/min")
-                       .arg(study ? study->study.name : tr("reference platform"))
-                       .arg(rpm, 0, 'g', 4));
-
-  const double radius_m = study && study->shellRadius_m > 0 ? study->shellRadius_m : 0.01025;
-  shellView_->setSurface(makeShellSurface(radius_m), kPlaceholderScalarName,
-                         tr("z [µm]"));
-  shellView_->setCaption(tr("Socket shell of joint C, inner radius %1 mm\n"
-                            "PLACEHOLDER colouring: shell z coordinate in µm, not wear\n(no wear map computed yet)")
-                             .arg(radius_m * 1e3, 0, 'f', 2));
   log_->append(tr("%1 studies, %2 experiments, %3 simulations, %4 comparisons")
                    .arg(outline.studies.size())
                    .arg(outline.experiments.size())
                    .arg(outline.simulations.size())
                    .arg(outline.comparisons.size()));
-  statusBar()->showMessage(tr("Project %1 open").arg(name), 5000);
+}
+
+void MainWindow::onTreeItemChanged(QStandardItem* item) {
+  if (fillingTree_ || !item->isCheckable()) return;
+  const int kind = item->data(ProjectTreeModel::KindRole).toInt();
+  const qint64 id = item->data(ProjectTreeModel::IdRole).toLongLong();
+  const bool on = item->checkState() == Qt::Checked;
+  ComparisonSelection s = selection_;
+  if (kind == ProjectTreeModel::SimulationKind) {
+    auto& v = s.simulationIds;
+    v.erase(std::remove(v.begin(), v.end(), id), v.end());
+    if (on) v.push_back(id);
+  } else if (kind == ProjectTreeModel::ExperimentKind) {
+    s.experimentId = on ? id : (s.experimentId == id ? 0 : s.experimentId);
+  }
+  setSelection(s);
+}
+
+void MainWindow::setSelection(const ComparisonSelection& s) {
+  selection_ = s;
+  // Keep the tree's check boxes in step (one experiment at a time).
+  fillingTree_ = true;
+  for (int g = 0; g < treeModel_->rowCount(); ++g) {
+    QStandardItem* group = treeModel_->item(g);
+    for (int r = 0; r < group->rowCount(); ++r) {
+      QStandardItem* it = group->child(r);
+      if (!it->isCheckable()) continue;
+      const qint64 id = it->data(ProjectTreeModel::IdRole).toLongLong();
+      const bool on = it->data(ProjectTreeModel::KindRole).toInt() == ProjectTreeModel::ExperimentKind
+                          ? selection_.experimentId == id
+                          : std::find(selection_.simulationIds.begin(), selection_.simulationIds.end(), id) !=
+                                selection_.simulationIds.end();
+      it->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+    }
+  }
+  fillingTree_ = false;
+  refreshComparison();
+  saveViewSettings();
+}
+
+void MainWindow::refreshComparison() {
+  if (!session_) return;
+  // Built on a worker with its own connection (reading and resampling stored runs takes
+  // time); the newest request wins and only drawing happens on the GUI thread.
+  const int ticket = ++comparisonTicket_;
+  ++comparisonPending_;
+  const QString path = session_->path();
+  const ComparisonSelection sel = selection_;
+  auto* watcher = new QFutureWatcher<ComparisonData>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket] {
+    watcher->deleteLater();
+    --comparisonPending_;
+    if (ticket != comparisonTicket_ || !session_) return;
+    const ComparisonData data = watcher->result();
+    QString studyName = tr("reference platform");
+    try {
+      const auto studies = jw::db::listItems(session_->project(), jw::db::ItemKind::Study);
+      if (!studies.empty()) studyName = studies.front().name;
+    } catch (const std::exception&) {
+    }
+    comparison_->setData(data, tr("%1, %2 r/min").arg(studyName).arg(data.crankSpeed_rpm, 0, 'g', 4));
+    for (const QString& n : data.notes) log_->append(n);
+    showWearMap(data);
+    ++comparisonsShown_;
+    emit comparisonShown();
+  });
+  watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sel]() -> ComparisonData {
+    try {
+      auto project = jw::db::Project::open(path);
+      return buildComparison(*project, sel);
+    } catch (const std::exception& e) {
+      ComparisonData d;
+      d.notes << QObject::tr("Cannot build the comparison: %1").arg(QString::fromStdString(e.what()));
+      return d;
+    }
+  }));
+}
+
+bool MainWindow::waitForComparison(int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (comparisonPending_ > 0 && t.elapsed() < timeout_ms) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  return comparisonPending_ == 0;
+}
+
+void MainWindow::showWearMap(const ComparisonData& data) {
+  const double radius_m = data.shellRadius_m;
+  const QString key = QStringLiteral("%1|%2|%3").arg(data.wearMapSource).arg(data.wearMaps.size()).arg(radius_m);
+  if (key == wearKey_) return;
+  wearKey_ = key;
+  if (!data.wearMaps.empty()) {
+    const auto& map = data.wearMaps.front();
+    shellView_->setSurface(makeWearMapSurface(map, radius_m), kWearScalarName, tr("wear depth [µm]"));
+    shellView_->setCaption(tr("Wear map \"%1\" (%2) of %3\n%4 x %5 grid on the shell, inner radius %6 mm")
+                               .arg(QString::fromStdString(map.name), QString::fromStdString(map.surface),
+                                    data.wearMapSource)
+                               .arg(map.rows)
+                               .arg(map.columns)
+                               .arg(radius_m * 1e3, 0, 'f', 2));
+    return;
+  }
+  shellView_->setSurface(makeShellSurface(radius_m), kPlaceholderScalarName, tr("z [µm]"));
+  shellView_->setCaption(tr("Socket shell of joint C, inner radius %1 mm\n"
+                            "PLACEHOLDER colouring: shell z coordinate in µm, not wear\n"
+                            "(no stored wear map for the runs shown)")
+                             .arg(radius_m * 1e3, 0, 'f', 2));
+}
+
+int MainWindow::runScheme(qint64 studyId, const QString& schemeKey, int cycles) {
+  if (!session_) return -1;
+  try {
+    QString name = tr("scheme %1").arg(schemeKey);
+    for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
+      if (s.key == schemeKey) name = s.name;
+    return queue_->enqueueScheme(studyId, schemeKey, name, cycles);
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot queue scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
+                 LogPanel::Level::Error);
+    return -1;
+  }
+}
+
+std::vector<int> MainWindow::runAllSchemes(qint64 studyId, int cycles) {
+  std::vector<int> rows;
+  if (!session_) return rows;
+  if (studyId == 0) studyId = firstStudyId();
+  if (studyId == 0) return rows;
+  for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
+    if (const int r = runScheme(studyId, s.key, cycles); r >= 0) rows.push_back(r);
+  return rows;
+}
+
+void MainWindow::pollLive() {
+  for (int r = 0; r < queue_->count(); ++r) {
+    const RunJob& j = queue_->job(r);
+    if (j.state != RunState::Running) continue;
+    auto s = queue_->takeNewSamples(r);
+    if (s.angle_deg.empty()) continue;
+    comparison_->appendLive(j.simulationId, QStringLiteral("#%1 %2").arg(j.simulationId).arg(j.name),
+                            schemeColour(j.schemeKey), s.angle_deg, s.accel_mps2, s.disp_m, s.vel_mps);
+  }
+}
+
+void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
+  const RunJob& j = queue_->job(row);
+  // The last samples, then the stored run replaces the live curve.
+  comparison_->removeLive(simulationId);
+  const auto level = state == RunState::Failed ? LogPanel::Level::Error : LogPanel::Level::Info;
+  log_->append(tr("Simulation %1 (%2) %3 after %4 s%5")
+                   .arg(simulationId)
+                   .arg(j.name, toString(state))
+                   .arg(j.elapsed_s, 0, 'f', 2)
+                   .arg(j.message.isEmpty() ? QString() : QStringLiteral(": ") + j.message),
+               level);
+  if (!session_) return;
+  if (state == RunState::Done) {
+    // A finished run replaces the shown run of the same study and scheme.
+    ComparisonSelection s = selection_;
+    try {
+      const auto info = jw::db::loadSimulation(session_->project(), simulationId);
+      auto& v = s.simulationIds;
+      v.erase(std::remove_if(v.begin(), v.end(),
+                             [&](qint64 other) {
+                               try {
+                                 const auto o = jw::db::loadSimulation(session_->project(), other);
+                                 return o.study_id == info.study_id && o.scheme_key == info.scheme_key;
+                               } catch (const std::exception&) {
+                                 return true;
+                               }
+                             }),
+              v.end());
+      v.push_back(simulationId);  // appended: the chart adds one curve, redraws nothing
+    } catch (const std::exception&) {
+    }
+    selection_ = s;
+    refreshComparison();
+    saveViewSettings();
+  }
+  refreshTree();
+}
+
+qint64 MainWindow::saveComparison(const QString& name) {
+  if (!session_) return 0;
+  const ComparisonData& d = comparison_->data();
+  QJsonArray rows;
+  for (const auto& r : d.rows)
+    rows.append(QJsonObject{{"scheme", QString::fromStdString(r.scheme)},
+                            {"source", QString::fromStdString(r.source)},
+                            {"max_mps2", r.stats.max_mps2},
+                            {"min_mps2", r.stats.min_mps2},
+                            {"mean_abs_mps2", r.stats.mean_abs_mps2},
+                            {"rms_mps2", r.stats.rms_mps2},
+                            {"msd_from_ideal_m2ps4", std::isfinite(r.stats.msd_from_ideal_m2ps4)
+                                                         ? QJsonValue(r.stats.msd_from_ideal_m2ps4)
+                                                         : QJsonValue()}});
+  const QJsonObject view{{"from_deg", accelerationChart()->visibleFrom_deg()},
+                         {"to_deg", accelerationChart()->visibleTo_deg()},
+                         {"tab", comparison_->tabs()->currentIndex()}};
+  const QJsonObject doc{{"rows", rows}, {"table_text", d.tableText}, {"view", view}};
+  try {
+    const qint64 id = jw::db::addComparison(session_->project(), name, selection_.experimentId, selection_.simulationIds,
+                                            QJsonDocument(doc).toJson(QJsonDocument::Compact));
+    log_->append(tr("Saved comparison %1 \"%2\"").arg(id).arg(name));
+    refreshTree();
+    return id;
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot save the comparison: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
+    return 0;
+  }
+}
+
+bool MainWindow::openComparison(qint64 id) {
+  if (!session_) return false;
+  try {
+    const auto c = session_->loadComparison(id);
+    ComparisonSelection s;
+    s.experimentId = c.experimentId;
+    s.simulationIds = c.simulationIds;
+    setSelection(s);
+    const QJsonObject view = QJsonDocument::fromJson(c.statisticsJson).object().value("view").toObject();
+    if (!view.isEmpty()) {
+      comparison_->setAngleRange(view.value("from_deg").toDouble(0.0), view.value("to_deg").toDouble(360.0));
+      comparison_->tabs()->setCurrentIndex(view.value("tab").toInt(0));
+    }
+    log_->append(tr("Opened comparison %1").arg(id));
+    return true;
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot open comparison %1: %2").arg(id).arg(QString::fromStdString(e.what())),
+                 LogPanel::Level::Error);
+    return false;
+  }
+}
+
+bool MainWindow::importFiles(const QStringList& files, QString* error) {
+  if (!session_) return false;
+  try {
+    const auto report = jw::db::importMeasuredFiles(session_->project(), files);
+    for (const QString& n : report.notes) log_->append(n);
+    log_->append(tr("Imported %1 trials and %2 wear measurements").arg(report.trials).arg(report.wear_measurements));
+    ComparisonSelection s = selection_;
+    if (!report.experiment_ids.empty()) s.experimentId = report.experiment_ids.front();
+    refreshTree();
+    setSelection(s);
+    return true;
+  } catch (const std::exception& e) {
+    const QString why = QString::fromStdString(e.what());
+    log_->append(tr("Import failed, nothing stored: %1").arg(why), LogPanel::Level::Error);
+    if (error) *error = why;
+    return false;
+  }
+}
+
+void MainWindow::importDialog(const QStringList& given) {
+  if (!session_) return;
+  QStringList files = given;
+  if (files.isEmpty())
+    files = QFileDialog::getOpenFileNames(this, tr("Import Measured Data"), dialogFolder(),
+                                          tr("Rig data (*.csv *.txt *.mat);;All files (*)"));
+  if (files.isEmpty()) return;
+  ImportDialog dialog(files, this);
+  if (dialog.exec() == QDialog::Accepted) importFiles(files);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (!e->mimeData()->hasUrls()) return;
+  for (const QUrl& u : e->mimeData()->urls())
+    if (!u.isLocalFile()) return;
+  e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  QStringList files;
+  for (const QUrl& u : e->mimeData()->urls()) files << u.toLocalFile();
+  e->acceptProposedAction();
+  // After the drop returns: the preview dialog is modal.
+  QTimer::singleShot(0, this, [this, files] { importDialog(files); });
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  saveViewSettings();
+  QMainWindow::closeEvent(e);
+}
+
+void MainWindow::treeContextMenu(const QPoint& pos) {
+  const QModelIndex idx = tree_->indexAt(pos);
+  if (!idx.isValid() || !session_) return;
+  const int kind = idx.data(ProjectTreeModel::KindRole).toInt();
+  QMenu menu(this);
+  if (kind == ProjectTreeModel::SchemeKind) {
+    const qint64 studyId = idx.parent().data(ProjectTreeModel::IdRole).toLongLong();
+    const QString key = idx.data(ProjectTreeModel::IdRole).toString();
+    menu.addAction(tr("Run scheme"), this, [this, studyId, key] { runScheme(studyId, key); });
+    menu.addAction(tr("Run all schemes"), this, [this, studyId] { runAllSchemes(studyId); });
+  } else if (kind == ProjectTreeModel::StudyKind) {
+    const qint64 studyId = idx.data(ProjectTreeModel::IdRole).toLongLong();
+    const QString name = idx.data().toString();
+    menu.addAction(tr("Run all schemes"), this, [this, studyId] { runAllSchemes(studyId); });
+    menu.addAction(tr("Duplicate study"), this, [this, studyId, name] {
+      try {
+        jw::db::addStudy(session_->project(), tr("%1 (copy)").arg(name), jw::db::loadStudyJson(session_->project(), studyId),
+                         tr("duplicate of study %1").arg(studyId));
+        refreshTree();
+      } catch (const std::exception& e) {
+        log_->append(QString::fromStdString(e.what()), LogPanel::Level::Error);
+      }
+    });
+  } else if (kind == ProjectTreeModel::ComparisonKind) {
+    const qint64 id = idx.data(ProjectTreeModel::IdRole).toLongLong();
+    menu.addAction(tr("Open comparison"), this, [this, id] { openComparison(id); });
+  } else if (kind == ProjectTreeModel::SimulationKind) {
+    const qint64 id = idx.data(ProjectTreeModel::IdRole).toLongLong();
+    menu.addAction(tr("Show only this run"), this, [this, id] {
+      ComparisonSelection s = selection_;
+      s.simulationIds = {id};
+      setSelection(s);
+    });
+  }
+  if (!menu.isEmpty()) menu.exec(tree_->viewport()->mapToGlobal(pos));
+}
+
+namespace {
+QString settingsGroup(const QString& path) {
+  return QStringLiteral("projectViews/") + QString::number(qHash(QFileInfo(path).absoluteFilePath()), 16);
+}
+}  // namespace
+
+void MainWindow::saveViewSettings() const {
+  if (!session_) return;
+  QSettings st;
+  st.beginGroup(settingsGroup(session_->path()));
+  QStringList sims;
+  for (qint64 id : selection_.simulationIds) sims << QString::number(id);
+  st.setValue("path", session_->path());
+  st.setValue("simulations", sims);
+  st.setValue("experiment", selection_.experimentId);
+  st.setValue("fromDeg", accelerationChart()->visibleFrom_deg());
+  st.setValue("toDeg", accelerationChart()->visibleTo_deg());
+  st.setValue("tab", comparison_->tabs()->currentIndex());
+  st.setValue("splitter", splitter_->saveState());
+  st.endGroup();
+}
+
+void MainWindow::restoreViewSettings() {
+  QSettings st;
+  st.beginGroup(settingsGroup(session_->path()));
+  if (!st.contains("simulations")) {
+    comparison_->resetZoom();
+    return;
+  }
+  ComparisonSelection s;
+  for (const QString& id : st.value("simulations").toStringList()) s.simulationIds.push_back(id.toLongLong());
+  s.experimentId = st.value("experiment").toLongLong();
+  selection_ = s;
+  comparison_->setAngleRange(st.value("fromDeg", 0.0).toDouble(), st.value("toDeg", 360.0).toDouble());
+  comparison_->tabs()->setCurrentIndex(st.value("tab", 0).toInt());
+  splitter_->restoreState(st.value("splitter").toByteArray());
 }
 
 bool MainWindow::saveProjectAs(const QString& destination, QString* error) {

@@ -1,21 +1,30 @@
 #pragma once
-// The workbench window: project tree (left dock), chart and 3D view side by side
-// (centre), log and progress (bottom dock), File/View/Help menus and a status bar.
+// The workbench window: project tree (left dock), the comparison view and the 3D
+// wear-map view side by side (centre), runs, log and progress (bottom docks),
+// File/Simulation/View/Help menus and a status bar.
 #include <QMainWindow>
+#include <QThreadPool>
 
 #include <memory>
+
+#include "ui/comparison_data.h"
+#include "ui/run_queue.h"
 
 class QLabel;
 class QMenu;
 class QSplitter;
+class QStandardItem;
 class QTreeView;
 
 namespace jw::ui {
 
 class AccelerationChart;
+class ComparisonView;
 class LogPanel;
 class ProjectSession;
 class ProjectTreeModel;
+class RunPanel;
+class StudyForm;
 class VtkView;
 
 class MainWindow : public QMainWindow {
@@ -26,38 +35,93 @@ class MainWindow : public QMainWindow {
 
   // Opens (or, with createIfMissing, creates) a project and shows it. On failure the
   // current project stays open, the log says why, and `error` is set. No dialogs.
+  // A newly created project runs its schemes once when autoRunNewProjects() is set.
   bool openProject(const QString& path, bool createIfMissing, QString* error = nullptr);
   // Save As without dialogs: copies the project to `destination`, then opens the copy.
   bool saveProjectAs(const QString& destination, QString* error = nullptr);
 
+  void setAutoRunNewProjects(bool on) { autoRun_ = on; }
+  bool autoRunNewProjects() const { return autoRun_; }
+
+  // Queues scheme `schemeKey` of stored study `studyId` on the run queue (stored and run
+  // off the GUI thread); returns the run queue row, -1 and a log line on failure.
+  // `cycles` > 0 overrides the study's recorded cycles.
+  int runScheme(qint64 studyId, const QString& schemeKey, int cycles = 0);
+  std::vector<int> runAllSchemes(qint64 studyId = 0, int cycles = 0);  // 0: the first study
+
+  // What the comparison view shows; refreshComparison() re-reads it from the project.
+  const ComparisonSelection& selection() const { return selection_; }
+  void setSelection(const ComparisonSelection& s);
+  void refreshComparison();  // asynchronous: comparisonShown() when drawn
+  // Waits (processing events) until the requested comparison is drawn; for tests and scripts.
+  bool waitForComparison(int timeout_ms = 10000);
+  int comparisonsShown() const { return comparisonsShown_; }
+  qint64 saveComparison(const QString& name);
+  bool openComparison(qint64 comparisonId);
+  // Imports measured files into the project (no dialog); false and `error` on a parse error.
+  bool importFiles(const QStringList& files, QString* error = nullptr);
+
   const ProjectSession* session() const { return session_.get(); }
-  AccelerationChart* accelerationChart() const { return chart_; }
+  AccelerationChart* accelerationChart() const;
+  ComparisonView* comparisonView() const { return comparison_; }
   VtkView* shellView() const { return shellView_; }
   QTreeView* projectTree() const { return tree_; }
   LogPanel* logPanel() const { return log_; }
+  RunQueue* runQueue() const { return queue_; }
+  RunPanel* runPanel() const { return runPanel_; }
+  StudyForm* studyForm() const { return studyForm_; }
   QSplitter* centralSplitter() const { return splitter_; }
+  void refreshTree();
 
  public slots:
   void newProjectDialog();
   void openProjectDialog();
   void saveAsDialog();
+  void importDialog(const QStringList& files = {});
   void about();
+
+ signals:
+  void comparisonShown();
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+  void closeEvent(QCloseEvent* e) override;
 
  private:
   void buildMenus();
   void rebuildRecentMenu();
   void showProject();
+  void showWearMap(const ComparisonData& data);
+  void treeContextMenu(const QPoint& pos);
+  void onTreeItemChanged(QStandardItem* item);
+  void pollLive();
+  void onRunFinished(int row, qint64 simulationId, RunState state);
+  void saveViewSettings() const;
+  void restoreViewSettings();
+  qint64 firstStudyId() const;
   QString dialogFolder() const;
 
   std::unique_ptr<ProjectSession> session_;
   ProjectTreeModel* treeModel_ = nullptr;
   QTreeView* tree_ = nullptr;
   QSplitter* splitter_ = nullptr;
-  AccelerationChart* chart_ = nullptr;
+  ComparisonView* comparison_ = nullptr;
   VtkView* shellView_ = nullptr;
   LogPanel* log_ = nullptr;
+  RunQueue* queue_ = nullptr;
+  RunPanel* runPanel_ = nullptr;
+  StudyForm* studyForm_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* projectLabel_ = nullptr;
+  ComparisonSelection selection_;
+  bool autoRun_ = true;
+  bool fillingTree_ = false;
+  QString wearKey_;
+  QThreadPool comparisonPool_;
+  int comparisonTicket_ = 0;
+  int comparisonsShown_ = 0;
+  int comparisonPending_ = 0;  // what the 3D view shows, to skip redrawing the same
 };
 
 }  // namespace jw::ui

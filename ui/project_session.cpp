@@ -1,5 +1,7 @@
 #include "ui/project_session.h"
 
+#include "db/comparison_store.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -98,6 +100,18 @@ bool ProjectSession::saveCopyAs(const QString& destination, QString* error) cons
     return false;
   }
   return true;
+}
+
+ProjectSession::StoredComparison ProjectSession::loadComparison(qint64 id) const {
+  StoredComparison c;
+  QSqlQuery q(project_->db());
+  q.prepare(QStringLiteral("SELECT ifnull(experiment_id, 0), statistics_json FROM comparisons WHERE id = ?"));
+  q.addBindValue(id);
+  if (!q.exec() || !q.next()) throw jw::db::DbError("no comparison " + std::to_string(id));
+  c.experimentId = q.value(0).toLongLong();
+  c.statisticsJson = q.value(1).toString().toUtf8();
+  c.simulationIds = jw::db::comparisonSimulations(*project_, id);
+  return c;
 }
 
 QString defaultProjectPath() {

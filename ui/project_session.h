@@ -4,6 +4,9 @@
 #include <QString>
 
 #include <memory>
+#include <vector>
+
+#include <QByteArray>
 
 #include "ui/project_outline.h"
 
@@ -29,6 +32,16 @@ class ProjectSession {
   // made next to it under a temporary name by SQLite (VACUUM INTO) and renamed into place
   // only once complete, so `destination` is never a half-written file.
   bool saveCopyAs(const QString& destination, QString* error) const;
+
+  // The GUI thread's connection (workers open their own).
+  jw::db::Project& project() const { return *project_; }
+  // A stored comparison: its experiment (0: none), simulations and statistics JSON.
+  struct StoredComparison {
+    qint64 experimentId = 0;
+    std::vector<qint64> simulationIds;
+    QByteArray statisticsJson;
+  };
+  StoredComparison loadComparison(qint64 comparisonId) const;
 
  private:
   explicit ProjectSession(std::unique_ptr<jw::db::Project> project);

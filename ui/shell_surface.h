@@ -17,3 +17,18 @@ inline const QString kPlaceholderScalarName = QStringLiteral("placeholder_z_um")
 vtkSmartPointer<vtkPolyData> makeShellSurface(double shellRadius_m);
 
 }  // namespace jw::ui
+
+namespace jw::results {
+struct WearMap;
+}
+
+namespace jw::ui {
+
+inline const QString kWearScalarName = QStringLiteral("wear_depth_um");
+
+// A stored wear map (rows = polar angle 0..pi, columns = azimuth 0..2 pi) drawn on
+// the shell sphere of radius `shellRadius_m` (in mm), the depth as point field
+// kWearScalarName in micrometres.
+vtkSmartPointer<vtkPolyData> makeWearMapSurface(const jw::results::WearMap& map, double shellRadius_m);
+
+}  // namespace jw::ui

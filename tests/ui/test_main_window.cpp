@@ -57,9 +57,11 @@ void TestMainWindow::initTestCase() {
 
 void TestMainWindow::showsTreeChartAnd3DView() {
   jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);  // the closed-form curve alone; runs are tested in test_runs
   const QString path = dir_.filePath("shown.jwdb");
   QString error;
   QVERIFY2(w.openProject(path, true, &error), qPrintable(error));
+  QVERIFY(w.waitForComparison());
   QVERIFY(QFile::exists(path));
   QVERIFY(showAndWait(w));
 
@@ -107,6 +109,7 @@ void TestMainWindow::showsTreeChartAnd3DView() {
 
 void TestMainWindow::mouseDragOn3DViewRotatesCamera() {
   jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
   QVERIFY(w.openProject(dir_.filePath("drag.jwdb"), true));
   QVERIFY(showAndWait(w));
   jw::ui::VtkView* v = w.shellView();
@@ -135,6 +138,7 @@ void TestMainWindow::mouseDragOn3DViewRotatesCamera() {
 
 void TestMainWindow::saveAsWritesCompleteSqliteCopy() {
   jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
   const QString original = dir_.filePath("original.jwdb");
   QVERIFY(w.openProject(original, true));
   const QString copy = dir_.filePath("copy.jwdb");
@@ -156,6 +160,7 @@ void TestMainWindow::saveAsWritesCompleteSqliteCopy() {
 
 void TestMainWindow::openingAFileThatIsNotAProjectKeepsTheCurrentOne() {
   jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
   const QString good = dir_.filePath("good.jwdb");
   QVERIFY(w.openProject(good, true));
   const QString junk = dir_.filePath("junk.jwdb");

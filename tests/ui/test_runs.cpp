@@ -1,0 +1,238 @@
+// Runs on worker threads: a run streams its samples into the chart and ends "done"
+// with its channels stored; a cancelled run stops within a second, is marked
+// "cancelled" and stores no channel; several runs go at once; a new project runs its
+// schemes by itself; the GUI thread never stalls more than 50 ms while runs go.
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+
+#include "db/project.h"
+#include "db/project_items.h"
+#include "ui/acceleration_chart.h"
+#include "ui/comparison_view.h"
+#include "ui/gl_format.h"
+#include "ui/main_window.h"
+#include "ui/project_session.h"
+#include "ui/run_panel.h"
+#include "ui/run_queue.h"
+#include "ui/vtk_view.h"
+
+using jw::ui::RunState;
+
+// Longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
+class StallMeter : public QObject {
+ public:
+  StallMeter() {
+    timer_.setInterval(5);
+    timer_.setTimerType(Qt::PreciseTimer);
+    connect(&timer_, &QTimer::timeout, this, [this] {
+      const qint64 now = clock_.nsecsElapsed();
+      if (last_ >= 0) worst_ns_ = std::max(worst_ns_, now - last_);
+      last_ = now;
+    });
+    clock_.start();
+    timer_.start();
+  }
+  double worst_ms() const { return worst_ns_ / 1e6; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 last_ = -1, worst_ns_ = 0;
+};
+
+class TestRuns : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void runToCompletionStoresAndShowsTheCurve();
+  void cancelStopsWithinASecondAndStoresNothing();
+  void severalRunsAtOnceWithoutStallingTheGui();
+  void newProjectRunsItsSchemesOnce();
+
+ private:
+  QTemporaryDir dir_;
+  static qint64 studyId(jw::ui::MainWindow& w) {
+    return jw::db::listItems(w.session()->project(), jw::db::ItemKind::Study).front().id;
+  }
+  static bool showAndWait(jw::ui::MainWindow& w) {
+    QSignalSpy painted(w.shellView(), &QOpenGLWidget::frameSwapped);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return false;
+    if (painted.isEmpty() && !painted.wait(10000)) return false;
+    return true;
+  }
+};
+
+void TestRuns::initTestCase() {
+  QVERIFY(dir_.isValid());
+  QStandardPaths::setTestModeEnabled(true);
+  QDir().mkpath("screenshots");
+}
+
+void TestRuns::runToCompletionStoresAndShowsTheCurve() {
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(dir_.filePath("complete.jwdb"), true));
+  QVERIFY(showAndWait(w));
+  const int before = w.accelerationChart()->curveCount();
+  const int row = w.runScheme(studyId(w), "2");
+  QVERIFY(row >= 0);
+  QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->job(row).state == RunState::Done, 30000);
+  const qint64 sim = w.runQueue()->job(row).simulationId;
+  QCOMPARE(w.runPanel()->stateText(row), QStringLiteral("done"));
+
+  const auto info = jw::db::loadSimulation(w.session()->project(), sim);
+  QCOMPARE(info.status, QStringLiteral("done"));
+  const auto channels = jw::db::loadSimulationChannels(w.session()->project(), sim);
+  QVERIFY(channels.size() >= 10);
+  bool accel = false;
+  for (const auto& c : channels)
+    if (c.name == "accel_x_mps2") {
+      accel = true;
+      QCOMPARE(c.unit, std::string("m/s^2"));
+      QCOMPARE(c.sample_rate_hz, 5000.0);
+      QVERIFY(c.values.size() >= 4999);
+    }
+  QVERIFY(accel);
+  // The stored curve is on the chart, in the scheme's colour.
+  QTRY_COMPARE(w.accelerationChart()->curveCount(), before + 1);
+  bool found = false;
+  for (int i = 0; i < w.accelerationChart()->curveCount(); ++i) {
+    QLineSeries* s = w.accelerationChart()->curve(i);
+    if (s->name().contains("Scheme 2")) {
+      found = true;
+      QVERIFY(s->count() > 1000);  // drawn decimated (first/min/max per bucket); stored in full
+      QCOMPARE(s->pen().color(), jw::ui::schemeColour("2"));
+    }
+  }
+  QVERIFY2(found, "no Scheme 2 curve on the chart");
+  QTest::qWait(150);
+  QVERIFY(w.grab().save("screenshots/run_complete.png"));
+}
+
+void TestRuns::cancelStopsWithinASecondAndStoresNothing() {
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(dir_.filePath("cancel.jwdb"), true));
+  QVERIFY(showAndWait(w));
+  // Many recorded cycles: a long run that streams once its settling cycles are done.
+  const int row = w.runScheme(studyId(w), "2", 400);
+  QVERIFY(row >= 0);
+  QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->job(row).state == RunState::Running, 10000);
+  const qint64 sim = w.runQueue()->job(row).simulationId;
+  QVERIFY(sim > 0);
+  // Partial curves stream in while the run goes.
+  QTRY_VERIFY_WITH_TIMEOUT(w.comparisonView()->liveSamplesReceived(sim) > 2000, 20000);
+  QVERIFY(w.comparisonView()->livePointCount(sim) > 20);  // drawn: one point per degree of the current cycle
+  QCOMPARE(jw::db::loadSimulation(w.session()->project(), sim).status, QStringLiteral("running"));
+  QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->job(row).remaining_s > 0, 5000);  // an estimate of the time left
+  QVERIFY(w.grab().save("screenshots/run_streaming.png"));
+
+  QPushButton* cancel = w.runPanel()->cancelButton(row);
+  QVERIFY(cancel && cancel->isEnabled());
+  QElapsedTimer t;
+  t.start();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->job(row).state == RunState::Cancelled, 1000);
+  const qint64 took = t.elapsed();
+  qInfo("cancel took effect after %lld ms", took);
+  QVERIFY2(took < 1000, qPrintable(QString("cancel took %1 ms").arg(took)));
+  QCOMPARE(w.runPanel()->stateText(row), QStringLiteral("cancelled"));
+  QVERIFY(!cancel->isEnabled());
+
+  const auto info = jw::db::loadSimulation(w.session()->project(), sim);
+  QCOMPARE(info.status, QStringLiteral("cancelled"));
+  QVERIFY(jw::db::loadSimulationChannels(w.session()->project(), sim).empty());  // nothing half-done
+  QCOMPARE(w.comparisonView()->liveCurveCount(), 0);
+}
+
+void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(dir_.filePath("several.jwdb"), true));
+  QVERIFY(showAndWait(w));
+  QTest::qWait(200);
+  StallMeter meter;
+  // Four schemes, 8 recorded cycles each: longer than a blink, streaming all the while.
+  const auto rows = w.runAllSchemes(studyId(w), 8);
+  QCOMPARE(rows.size(), size_t(4));
+  int maxRunning = 0;
+  QElapsedTimer t;
+  t.start();
+  while (w.runQueue()->busy() && t.elapsed() < 120000) {
+    int running = 0;
+    for (int r = 0; r < w.runQueue()->count(); ++r) running += w.runQueue()->job(r).state == RunState::Running;
+    maxRunning = std::max(maxRunning, running);
+    QTest::qWait(20);
+  }
+  QVERIFY(!w.runQueue()->busy());
+  const double worst = meter.worst_ms();
+  qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms over %.1f s", maxRunning, worst,
+        t.elapsed() / 1000.0);
+  QVERIFY2(worst <= 50.0, qPrintable(QString("event loop stalled %1 ms").arg(worst)));
+  QCOMPARE(maxRunning, std::min(4, w.runQueue()->maxThreads()));  // the pool's idealThreadCount
+  for (int r : rows)
+    QCOMPARE(jw::db::loadSimulation(w.session()->project(), w.runQueue()->job(r).simulationId).status,
+             QStringLiteral("done"));
+}
+
+void TestRuns::newProjectRunsItsSchemesOnce() {
+  jw::ui::MainWindow w;  // auto-run on, as in the application
+  QVERIFY(w.autoRunNewProjects());
+  QVERIFY(w.openProject(dir_.filePath("fresh.jwdb"), true));
+  QVERIFY(showAndWait(w));
+  QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->count() == 4 && !w.runQueue()->busy(), 60000);
+  const auto sims = jw::db::listItems(w.session()->project(), jw::db::ItemKind::Simulation);
+  QCOMPARE(sims.size(), size_t(4));
+  for (const auto& s : sims) QVERIFY2(s.detail.endsWith("done"), qPrintable(s.detail));
+  // The ideal-joint run (scheme 0) is the dashed reference; three clearance curves over it.
+  QTRY_COMPARE(w.accelerationChart()->curveCount(), 4);
+  QCOMPARE(w.accelerationChart()->curve(0)->pen().style(), Qt::DashLine);
+  QVERIFY(w.accelerationChart()->curve(0)->name().contains("Scheme 0"));
+  QTest::qWait(200);
+  QVERIFY(w.grab().save("screenshots/new_project_all_schemes.png"));
+
+  // Reopening shows the same runs, nothing re-run.
+  jw::ui::MainWindow again;
+  QVERIFY(again.openProject(dir_.filePath("fresh.jwdb"), false));
+  QVERIFY(again.waitForComparison());
+  QCOMPARE(again.runQueue()->count(), 0);
+  QCOMPARE(again.accelerationChart()->curveCount(), 4);
+}
+
+// With JW_TRACE_SLOW_EVENTS set, names every event that keeps the GUI thread over 25 ms.
+class TracingApp : public QApplication {
+ public:
+  using QApplication::QApplication;
+  bool notify(QObject* r, QEvent* e) override {
+    static const bool trace = qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS");
+    if (!trace) return QApplication::notify(r, e);
+    QElapsedTimer t;
+    t.start();
+    const int type = e->type();
+    const bool res = QApplication::notify(r, e);
+    if (t.elapsed() > 25)
+      qInfo("slow event %d to %s '%s': %lld ms", type, r->metaObject()->className(), qPrintable(r->objectName()),
+            t.elapsed());
+    return res;
+  }
+};
+
+int main(int argc, char** argv) {
+  jw::ui::setDefaultSurfaceFormat();
+  QCoreApplication::setOrganizationName("JointWearTest");
+  QCoreApplication::setApplicationName("ui_test_runs");
+  TracingApp app(argc, argv);
+  TestRuns t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_runs.moc"

@@ -1,0 +1,232 @@
+#include "ui/comparison_data.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "core/rssp/rssp_closed_form.h"
+#include "core/sim/result_channels.h"
+#include "db/experiment_statistics.h"
+#include "db/project_items.h"
+
+namespace jw::ui {
+
+QColor schemeColour(const QString& key, bool measured) {
+  if (measured) {
+    static const QColor m[] = {QColor(0x6a, 0x3d, 0x9a), QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2)};
+    bool ok = false;
+    const int k = key.toInt(&ok);
+    return m[ok ? std::abs(k) % 3 : 0];
+  }
+  if (key == QLatin1String("0")) return QColor(0x30, 0x30, 0x30);
+  if (key == QLatin1String("1")) return QColor(0x1f, 0x77, 0xb4);
+  if (key == QLatin1String("2")) return QColor(0xd6, 0x27, 0x28);
+  if (key == QLatin1String("3")) return QColor(0x2c, 0xa0, 0x2c);
+  static const QColor other[] = {QColor(0xff, 0x7f, 0x0e), QColor(0x17, 0xbe, 0xcf), QColor(0xbc, 0xbd, 0x22),
+                                 QColor(0x7f, 0x7f, 0x7f)};
+  return other[static_cast<size_t>(qHash(key)) % 4];
+}
+
+namespace {
+
+double studySpeedRpm(const QByteArray& studyJson) {
+  const QJsonObject o = QJsonDocument::fromJson(studyJson).object();
+  return o.value("driver").toObject().value("speed_rpm").toDouble(60.0);
+}
+
+double studyShellRadius(const QByteArray& studyJson) {
+  const QJsonObject joints = QJsonDocument::fromJson(studyJson).object().value("joints").toObject();
+  for (const QString& k : joints.keys()) {
+    const QJsonObject j = joints.value(k).toObject();
+    if (j.value("type").toString() == QLatin1String("clearance_spherical"))
+      return j.value("ball_radius_m").toDouble() + j.value("radial_clearance_m").toDouble();
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+ComparisonSelection defaultSelection(db::Project& p) {
+  ComparisonSelection sel;
+  const auto studies = db::listItems(p, db::ItemKind::Study);
+  const qint64 firstStudy = studies.empty() ? 0 : studies.front().id;
+  std::map<QString, qint64> latest;  // scheme -> newest done simulation
+  for (const auto& s : db::listItems(p, db::ItemKind::Simulation)) {
+    const db::SimulationInfo info = db::loadSimulation(p, s.id);
+    if (info.status != QLatin1String("done") || (firstStudy && info.study_id != firstStudy)) continue;
+    latest[info.scheme_key] = s.id;
+  }
+  for (const auto& [k, id] : latest) sel.simulationIds.push_back(id);
+  const auto experiments = db::listItems(p, db::ItemKind::Experiment);
+  if (!experiments.empty()) sel.experimentId = experiments.back().id;
+  return sel;
+}
+
+ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
+  ComparisonData out;
+  struct Sim {
+    db::SimulationInfo info;
+    sim::CrankCycle cycle;
+  };
+  std::vector<Sim> sims;
+  for (qint64 id : sel.simulationIds) {
+    try {
+      Sim s{db::loadSimulation(p, id), {}};
+      if (s.info.status != QLatin1String("done")) {
+        out.notes << QObject::tr("simulation %1 is %2: not shown").arg(id).arg(s.info.status);
+        continue;
+      }
+      const auto channels = db::loadSimulationChannels(p, id);
+      s.cycle = sim::lastCrankCycle(channels);
+      if (out.wearMaps.empty()) {
+        out.wearMaps = db::loadWearMaps(p, id);
+        if (!out.wearMaps.empty()) out.wearMapSource = s.info.name;
+      }
+      sims.push_back(std::move(s));
+    } catch (const std::exception& e) {
+      out.notes << QObject::tr("simulation %1: %2").arg(id).arg(QString::fromStdString(e.what()));
+    }
+  }
+  if (!sims.empty()) {
+    out.crankSpeed_rpm = studySpeedRpm(sims.front().info.study_json);
+    const double r = studyShellRadius(sims.front().info.study_json);
+    if (r > 0) out.shellRadius_m = r;
+  } else {
+    const auto studies = db::listItems(p, db::ItemKind::Study);
+    if (!studies.empty()) {
+      const QByteArray j = db::loadStudyJson(p, studies.front().id);
+      out.crankSpeed_rpm = studySpeedRpm(j);
+      const double r = studyShellRadius(j);
+      if (r > 0) out.shellRadius_m = r;
+    }
+  }
+  const double omega = out.crankSpeed_rpm * 2.0 * std::numbers::pi / 60.0;
+
+  // The reference: the scheme 0 simulation (ideal joints) if selected, else core's closed form.
+  const Sim* ideal = nullptr;
+  for (const Sim& s : sims)
+    if (s.info.scheme_key == QLatin1String("0")) ideal = &s;
+  SourceCurves ref;
+  ref.kind = QStringLiteral("ideal");
+  ref.schemeKey = QStringLiteral("0");
+  ref.colour = schemeColour(ref.schemeKey);
+  ref.dashed = true;
+  if (ideal) {
+    ref.label = ideal->info.name;
+    ref.id = ideal->info.id;
+    ref.angle_deg = ideal->cycle.angle_deg;
+    ref.accel_mps2 = ideal->cycle.accel_mps2;
+    ref.disp_m = ideal->cycle.disp_m;
+    ref.vel_mps = ideal->cycle.vel_mps;
+  } else {
+    ref.label = QObject::tr("Ideal joints (closed form)");
+    const rssp::RsspGeometry g;
+    for (int i = 0; i <= 720; ++i) {
+      const double deg = 0.5 * i;
+      const auto k = rssp::sliderKinematics(g, deg * std::numbers::pi / 180.0, omega);
+      ref.angle_deg.push_back(deg);
+      ref.accel_mps2.push_back(k.a_mps2);
+      ref.disp_m.push_back(k.x_m);
+      ref.vel_mps.push_back(k.v_mps);
+    }
+  }
+  // The reference curve on any angle grid (closed form exactly; a simulation interpolated).
+  auto idealAt = [&](const std::vector<double>& angles_deg) {
+    if (ideal) return sim::sampleAtAngles(ideal->cycle.angle_deg, ideal->cycle.accel_mps2, angles_deg);
+    std::vector<double> rad;
+    for (double d : angles_deg) rad.push_back(d * std::numbers::pi / 180.0);
+    return db::idealJointAcceleration(rad, omega);
+  };
+  out.sources.push_back(ref);
+
+  // The experiment: mean over trials with the spread between them.
+  const SourceCurves* measured = nullptr;
+  if (sel.experimentId > 0) {
+    try {
+      const db::ExperimentCurve ec = db::experimentCurve(p, sel.experimentId, "accel_x_mps2", 360);
+      const db::ExperimentInfo info = db::loadExperiment(p, sel.experimentId);
+      SourceCurves m;
+      m.kind = QStringLiteral("experiment");
+      m.schemeKey = ec.scheme;
+      m.id = sel.experimentId;
+      m.label = QObject::tr("Measured: %1 (mean of %2 trials)").arg(info.name).arg(ec.average.curves);
+      m.colour = schemeColour(ec.scheme, true);
+      for (double a : ec.average.angle_rad) m.angle_deg.push_back(a * 180.0 / std::numbers::pi);
+      m.accel_mps2 = ec.average.mean;
+      m.accelSpread_mps2 = ec.average.stddev;
+      try {  // displacement, if the rig recorded it
+        m.disp_m = db::experimentCurve(p, sel.experimentId, "disp_x_m", 360).average.mean;
+      } catch (const std::exception&) {
+      }
+      try {
+        m.vel_mps = db::experimentCurve(p, sel.experimentId, "vel_x_mps", 360).average.mean;
+      } catch (const std::exception&) {
+      }
+      out.notes << ec.notes;
+      out.rows.push_back({ec.scheme.toStdString(), "experiment " + std::to_string(sel.experimentId), ec.stats});
+      out.sources.push_back(std::move(m));
+      measured = &out.sources.back();
+    } catch (const std::exception& e) {
+      out.notes << QObject::tr("experiment %1: %2").arg(sel.experimentId).arg(QString::fromStdString(e.what()));
+    }
+  }
+
+  const size_t firstSimRow = out.rows.size();
+  for (const Sim& s : sims) {
+    const std::vector<double> idealHere = idealAt(s.cycle.angle_deg);
+    out.rows.push_back({s.info.scheme_key.toStdString(), "simulation " + std::to_string(s.info.id),
+                        signal::computeCurveStatistics(s.cycle.accel_mps2, &idealHere)});
+    if (&s == ideal) continue;  // already drawn as the reference
+    SourceCurves c;
+    c.kind = QStringLiteral("simulation");
+    c.schemeKey = s.info.scheme_key;
+    c.id = s.info.id;
+    c.label = QObject::tr("%1 (sim %2)").arg(s.info.name).arg(s.info.id);
+    c.colour = schemeColour(s.info.scheme_key);
+    c.angle_deg = s.cycle.angle_deg;
+    c.accel_mps2 = s.cycle.accel_mps2;
+    c.disp_m = s.cycle.disp_m;
+    c.vel_mps = s.cycle.vel_mps;
+    // Residual: measured minus simulated on the measured grid, else simulated minus ideal.
+    ResidualCurve r;
+    r.colour = c.colour;
+    if (measured) {
+      r.label = QObject::tr("measured − %1").arg(c.label);
+      r.angle_deg = measured->angle_deg;
+      const auto simHere = sim::sampleAtAngles(c.angle_deg, c.accel_mps2, measured->angle_deg);
+      for (size_t k = 0; k < simHere.size(); ++k) r.residual_mps2.push_back(measured->accel_mps2[k] - simHere[k]);
+    } else {
+      r.label = QObject::tr("%1 − ideal").arg(c.label);
+      r.angle_deg = c.angle_deg;
+      for (size_t k = 0; k < idealHere.size(); ++k) r.residual_mps2.push_back(c.accel_mps2[k] - idealHere[k]);
+    }
+    out.residuals.push_back(std::move(r));
+    out.sources.push_back(std::move(c));
+  }
+  // % change between consecutive clearance schemes of the simulations (Scheme 0 is the reference).
+  for (size_t i = firstSimRow; i + 1 < out.rows.size(); ++i)
+    if (out.rows[i].scheme != "0" && out.rows[i].scheme != out.rows[i + 1].scheme) out.changes.push_back({i, i + 1});
+  if (!out.rows.empty()) out.tableText = QString::fromStdString(signal::formatStatisticsTable(out.rows, out.changes));
+  return out;
+}
+
+QString statisticsCsv(const ComparisonData& d) {
+  auto num = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 8) : QString(); };
+  QString csv = QStringLiteral(
+      "scheme,source,max_mps2,min_mps2,mean_abs_mps2,rms_mps2,msd_from_ideal_m2ps4\n");
+  auto line = [&](const QString& scheme, const QString& source, const signal::CurveStatistics& s) {
+    csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
+               .arg(scheme, source, num(s.max_mps2), num(s.min_mps2), num(s.mean_abs_mps2), num(s.rms_mps2),
+                    num(s.msd_from_ideal_m2ps4));
+  };
+  for (const auto& r : d.rows) line(QString::fromStdString(r.scheme), QString::fromStdString(r.source), r.stats);
+  for (const auto& [a, b] : d.changes)
+    line(QString::fromStdString(d.rows[a].scheme + "->" + d.rows[b].scheme), QStringLiteral("change_percent"),
+         signal::percentChange(d.rows[a].stats, d.rows[b].stats));
+  return csv;
+}
+
+}  // namespace jw::ui

@@ -1,0 +1,67 @@
+#pragma once
+// What the comparison view shows, gathered from the project database and core: the
+// curves of an experiment (mean with the trial spread) and of simulations over one
+// crank cycle, the reference (ideal-joint) curve, residuals and the Table-7
+// statistics. Everything here is read or computed by db/core functions; the view
+// only draws it.
+#include <QColor>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+#include "core/results/simulation_result.h"
+#include "core/signal/accel_statistics.h"
+#include "db/project.h"
+
+namespace jw::ui {
+
+struct ComparisonSelection {
+  qint64 experimentId = 0;            // 0: none
+  std::vector<qint64> simulationIds;  // shown in this order
+};
+
+struct SourceCurves {
+  QString label;      // legend text
+  QString kind;       // "ideal", "simulation", "experiment"
+  QString schemeKey;  // "0".."3", "" if unknown
+  qint64 id = 0;
+  QColor colour;
+  bool dashed = false;
+  std::vector<double> angle_deg;
+  std::vector<double> accel_mps2, disp_m, vel_mps;  // empty when the source lacks the quantity
+  std::vector<double> accelSpread_mps2;             // experiment: spread between trials
+};
+
+struct ResidualCurve {
+  QString label;
+  QColor colour;
+  std::vector<double> angle_deg, residual_mps2;
+};
+
+struct ComparisonData {
+  std::vector<SourceCurves> sources;  // the reference first
+  std::vector<ResidualCurve> residuals;
+  std::vector<signal::StatisticsRow> rows;
+  std::vector<std::pair<std::size_t, std::size_t>> changes;  // % change rows (from, to)
+  QString tableText;  // core's plain-text Table 7
+  QStringList notes;  // what was used, what was missing
+  std::vector<results::WearMap> wearMaps;  // of the first selected simulation that has any
+  QString wearMapSource;
+  double shellRadius_m = 0.01025;
+  double crankSpeed_rpm = 60.0;
+};
+
+// The colour of a scheme everywhere in the workbench (legend, table, runs).
+QColor schemeColour(const QString& schemeKey, bool measured = false);
+
+ComparisonData buildComparison(db::Project& project, const ComparisonSelection& selection);
+
+// The default selection of a project: the latest finished simulation of each scheme
+// of the first study, and the latest experiment.
+ComparisonSelection defaultSelection(db::Project& project);
+
+// Table 7 as CSV (header, rows, change rows).
+QString statisticsCsv(const ComparisonData& data);
+
+}  // namespace jw::ui

@@ -1,0 +1,80 @@
+#pragma once
+// The study form: mechanism (masses, inertias), clearance joint (ball radius,
+// clearance, coating material and thickness), materials, contact and friction
+// models, driver speed and solver settings, each with its unit. An edit is checked
+// by core's study reader (the base study and every scheme are built); a refused
+// value stays out and the reader's message is shown at the field it names. Every
+// accepted edit is a QUndoStack command. "Store as new study" saves the edited
+// copy as a variant (the stored study and its runs are never changed).
+#include <QByteArray>
+#include <QString>
+#include <QWidget>
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QUndoStack;
+class QPushButton;
+
+namespace jw::ui {
+
+class StudyForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit StudyForm(QWidget* parent = nullptr);
+
+  void setStudy(qint64 studyId, const QString& name, const QByteArray& json);
+  qint64 studyId() const { return studyId_; }
+  QByteArray studyJson() const;  // the edited copy
+  QUndoStack* undoStack() const { return undo_; }
+
+  // Test hooks: the editor and error label of the field at JSON pointer `pointer`
+  // (e.g. "/joints/C/radial_clearance_m").
+  QLineEdit* lineEdit(const QString& pointer) const;
+  QComboBox* comboBox(const QString& pointer) const;
+  QString fieldError(const QString& pointer) const;
+  // Applies `text` to the field as if typed and confirmed; false if refused.
+  bool editField(const QString& pointer, const QString& text);
+
+ signals:
+  void storeRequested(const QString& name, const QByteArray& json);
+
+ private:
+  struct Field {
+    QString pointer;   // JSON pointer
+    QString dotted;    // the study reader's path ("joints.C.radial_clearance_m")
+    QString label, unit;
+    double scale = 1.0;  // shown = stored * scale
+    bool integer = false;
+    QStringList choices;  // combo box when not empty ("" = null)
+    QLineEdit* edit = nullptr;
+    QComboBox* combo = nullptr;
+    QLabel* error = nullptr;
+  };
+  friend class SetFieldCommand;
+  void build();
+  void showValues();
+  void showValue(Field& f);
+  Field* field(const QString& pointer);
+  const Field* field(const QString& pointer) const;
+  // Validates `candidate`; empty if fine, else (field pointer or "", message).
+  std::pair<QString, QString> validate(const nlohmann::json& candidate) const;
+  bool commit(Field& f, const nlohmann::json& value);
+  void setValue(const QString& pointer, const nlohmann::json& value);  // no validation (undo/redo)
+  void clearErrors();
+
+  qint64 studyId_ = 0;
+  QString name_;
+  nlohmann::json json_;
+  std::vector<Field> fields_;
+  QUndoStack* undo_ = nullptr;
+  QLabel* title_ = nullptr;
+  QLabel* status_ = nullptr;
+  QPushButton* store_ = nullptr;
+};
+
+}  // namespace jw::ui
