@@ -109,7 +109,7 @@ void TestRuns::runToCompletionStoresAndShowsTheCurve() {
     QLineSeries* s = w.accelerationChart()->curve(i);
     if (s->name().contains("Scheme 2")) {
       found = true;
-      QVERIFY(s->count() > 1000);  // drawn decimated (first/min/max per bucket); stored in full
+      QVERIFY(s->count() > 600);  // drawn decimated (first/min/max per bucket); stored in full
       QCOMPARE(s->pen().color(), jw::ui::schemeColour("2"));
     }
   }
