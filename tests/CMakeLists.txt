@@ -10,10 +10,17 @@ add_test(NAME xvfb_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh st
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
+# Long identification tests on the clearance scheme (several minutes each, not
+# yet verified to pass): built and run only with -DJW_LONG_TESTS=ON.
+option(JW_LONG_TESTS "Also build the long loop-closure tests on Scheme 2" OFF)
+
 # jw_add_tests(<folder> <libs...>): every <folder>/test_*.cpp becomes a test named <folder>_<file>.
 function(jw_add_tests folder)
   set(libs ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  if(NOT JW_LONG_TESTS)
+    list(FILTER sources EXCLUDE REGEX "/test_analysis_scheme2[^/]*\\.cpp$")
+  endif()
   foreach(src ${sources})
     get_filename_component(stem ${src} NAME_WE)
     set(name ${folder}_${stem})
