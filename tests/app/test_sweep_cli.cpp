@@ -166,7 +166,9 @@ void TestSweepCli::stoppedSweepResumesWithoutRepeating() {
 
 void TestSweepCli::ctrlCStopsCleanly() {
   QTemporaryDir dir;
-  const QString sweep = writeSweep(dir, 8, false), project = dir.filePath("p.jwdb");
+  // 40 short runs: enough that the interrupt lands while runs remain, even on quiet cores.
+  constexpr int kRuns = 40;
+  const QString sweep = writeSweep(dir, kRuns, false), project = dir.filePath("p.jwdb");
   QProcess p;
   p.setProcessEnvironment(env());
   p.start(kCli, {"sweep", sweep, "--project", project, "--jobs", "1"});
@@ -174,11 +176,11 @@ void TestSweepCli::ctrlCStopsCleanly() {
   QString err;
   QElapsedTimer t;
   t.start();
-  while (!err.contains(" 2/8 done") && t.elapsed() < 60000) {
+  while (!err.contains(" 2/40 done") && t.elapsed() < 60000) {
     p.waitForReadyRead(200);
     err += QString::fromLocal8Bit(p.readAllStandardError());
   }
-  QVERIFY2(err.contains(" 2/8 done"), qPrintable(err));
+  QVERIFY2(err.contains(" 2/40 done"), qPrintable(err));
   ::kill(static_cast<pid_t>(p.processId()), SIGINT);
   QVERIFY(p.waitForFinished(60000));
   QCOMPARE(p.exitCode(), 130);
@@ -187,13 +189,13 @@ void TestSweepCli::ctrlCStopsCleanly() {
     auto pr = jw::db::Project::open(project);
     QCOMPARE(scalar(*pr, "SELECT count(*) FROM sweep_runs WHERE status = 'running'"), 0);
     done = scalar(*pr, "SELECT count(*) FROM sweep_runs WHERE status = 'done'");
-    QVERIFY(done >= 2 && done < 8);
+    QVERIFY(done >= 2 && done < kRuns);
     QCOMPARE(scalar(*pr, "SELECT count(*) FROM simulations"), done);  // the cancelled run left nothing behind
   }
   const Ran again = run(kCli, {"sweep", sweep, "--project", project, "--jobs", "2"});
   QVERIFY2(again.code == 0, qPrintable(again.out + again.err));
-  QVERIFY2(again.out.contains(QString("%1 stored by this run").arg(8 - done)), qPrintable(again.out));
-  checkComplete(project, 8);
+  QVERIFY2(again.out.contains(QString("%1 stored by this run").arg(kRuns - done)), qPrintable(again.out));
+  checkComplete(project, kRuns);
 }
 
 void TestSweepCli::mpiTwoRanks() {
