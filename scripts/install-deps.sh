@@ -10,6 +10,7 @@ PKGS=(
   libceres-dev libnlopt-cxx-dev libfftw3-dev libfast-float-dev libmatio-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   xvfb xauth x11-utils libgl1-mesa-dri poppler-utils sqlite3
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
