@@ -45,29 +45,33 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
   auto checkBody = [&](int i, const std::string& what) {
     if (i < kGround || i >= nb_) throw std::invalid_argument(what + ": references a missing body");
   };
-  auto addPoint = [&](int i, int j, const Vec3& p_W) {
+  // A primitive between bodies i and j, its vectors given in the world frame at assembly.
+  auto newPrimitive = [&](Primitive::Kind kind, int i, int j) {
     Primitive pr;
-    pr.kind = Primitive::Kind::Point;
+    pr.kind = kind;
     pr.body_i = i;
     pr.body_j = j;
+    return pr;
+  };
+  auto rowsSoFar = [&] {
+    int rows = 0;
+    for (const Primitive& p : prims_) rows += p.rows();
+    return rows;
+  };
+  auto addPoint = [&](int i, int j, const Vec3& p_W) {
+    Primitive pr = newPrimitive(Primitive::Kind::Point, i, j);
     pr.s_i_B = pointToBody(bodyPtr(i), p_W);
     pr.s_j_B = pointToBody(bodyPtr(j), p_W);
     prims_.push_back(pr);
   };
   auto addDot1 = [&](int i, int j, const Vec3& a_W, const Vec3& b_W) {
-    Primitive pr;
-    pr.kind = Primitive::Kind::Dot1;
-    pr.body_i = i;
-    pr.body_j = j;
+    Primitive pr = newPrimitive(Primitive::Kind::Dot1, i, j);
     pr.a_i_B = toBody(bodyPtr(i), a_W.normalized());
     pr.b_j_B = toBody(bodyPtr(j), b_W.normalized());
     prims_.push_back(pr);
   };
   auto addDot2 = [&](int i, int j, const Vec3& a_W, const Vec3& p_W) {
-    Primitive pr;
-    pr.kind = Primitive::Kind::Dot2;
-    pr.body_i = i;
-    pr.body_j = j;
+    Primitive pr = newPrimitive(Primitive::Kind::Dot2, i, j);
     pr.a_i_B = toBody(bodyPtr(i), a_W.normalized());
     pr.s_i_B = pointToBody(bodyPtr(i), p_W);
     pr.s_j_B = pointToBody(bodyPtr(j), p_W);
@@ -102,8 +106,7 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
         addDot1(jt.body_i, jt.body_j, a, g);
         addDot1(jt.body_i, jt.body_j, f, g);  // no rotation about the axis
         if (jt.friction) {
-          int row = 0;
-          for (const Primitive& p : prims_) row += p.rows();
+          const int row = rowsSoFar();
           GuideRuntime gr;
           gr.body_i = jt.body_i;
           gr.body_j = jt.body_j;
@@ -152,17 +155,13 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
     const Joint& jt = model_.joints[d.joint];
     if (jt.type != JointType::Revolute)
       throw std::invalid_argument("the driver's joint '" + jt.name + "' must be revolute");
-    Primitive pr;
-    pr.kind = Primitive::Kind::Driver;
-    pr.body_i = jt.body_i;
-    pr.body_j = jt.body_j;
+    Primitive pr = newPrimitive(Primitive::Kind::Driver, jt.body_i, jt.body_j);
     const Vec3 a = jt.axis_W.normalized();
     const Vec3 f = math::anyPerpendicular(a);
     pr.a_i_B = toBody(bodyPtr(jt.body_i), a);
     pr.f_i_B = toBody(bodyPtr(jt.body_i), f);
     pr.g_j_B = toBody(bodyPtr(jt.body_j), f);
-    driverRow_ = 0;
-    for (const Primitive& p : prims_) driverRow_ += p.rows();
+    driverRow_ = rowsSoFar();
     prims_.push_back(pr);
   }
   m_ = 0;
