@@ -24,6 +24,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
@@ -51,6 +52,7 @@
 #include "ui/project_tree_model.h"
 #include "ui/recent_projects.h"
 #include "ui/reference_curves.h"
+#include "ui/report/report.h"
 #include "ui/shell_surface.h"
 #include "ui/vtk_view.h"
 
@@ -210,6 +212,9 @@ void MainWindow::buildMenus() {
   QAction* importAct = file->addAction(tr("&Import Measured Data…"), this, [this] { importDialog(); });
   importAct->setObjectName(QStringLiteral("importAction"));
   importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  QAction* reportAct = file->addAction(tr("&Export Report…"), this, [this] { exportReportDialog(); });
+  reportAct->setObjectName(QStringLiteral("exportReportAction"));
+  reportAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   file->addSeparator();
   QAction* quitAct = file->addAction(tr("&Quit"), this, &QWidget::close);
   quitAct->setShortcut(QKeySequence::Quit);
@@ -374,6 +379,8 @@ void MainWindow::onTreeItemChanged(QStandardItem* item) {
 }
 
 void MainWindow::setSelection(const ComparisonSelection& s) {
+  // What is shown is no longer the stored comparison (openComparison sets it again).
+  if (s.experimentId != selection_.experimentId || s.simulationIds != selection_.simulationIds) currentComparisonId_ = 0;
   selection_ = s;
   // Keep the tree's check boxes in step (one experiment at a time).
   fillingTree_ = true;
@@ -558,6 +565,7 @@ qint64 MainWindow::saveComparison(const QString& name) {
     const qint64 id = jw::db::addComparison(session_->project(), name, selection_.experimentId, selection_.simulationIds,
                                             QJsonDocument(doc).toJson(QJsonDocument::Compact));
     log_->append(tr("Saved comparison %1 \"%2\"").arg(id).arg(name));
+    currentComparisonId_ = id;
     refreshTree();
     return id;
   } catch (const std::exception& e) {
@@ -579,6 +587,7 @@ bool MainWindow::openComparison(qint64 id) {
       comparison_->setAngleRange(view.value("from_deg").toDouble(0.0), view.value("to_deg").toDouble(360.0));
       comparison_->tabs()->setCurrentIndex(view.value("tab").toInt(0));
     }
+    currentComparisonId_ = id;
     log_->append(tr("Opened comparison %1").arg(id));
     return true;
   } catch (const std::exception& e) {
@@ -586,6 +595,60 @@ bool MainWindow::openComparison(qint64 id) {
                  LogPanel::Level::Error);
     return false;
   }
+}
+
+bool MainWindow::exportReport(qint64 comparisonId, const QString& pdfPath, const QString& htmlPath, QString* error) {
+  if (!session_ || comparisonId <= 0) {
+    if (error) *error = tr("no stored comparison to export: save or open a comparison first");
+    return false;
+  }
+  jw::report::ReportOptions opt;
+  opt.pdfPath = pdfPath;
+  opt.htmlPath = htmlPath;
+  // The report draws its charts in this thread (Qt Charts); the dialog keeps the window
+  // responsive and offers cancel, which leaves no file behind.
+  QProgressDialog progress(tr("Exporting the report…"), tr("Cancel"), 0, 100, this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  opt.progress = [&progress](double f, const QString& status) {
+    progress.setLabelText(status);
+    progress.setValue(static_cast<int>(100.0 * f));
+    QCoreApplication::processEvents();
+    return !progress.wasCanceled();
+  };
+  const auto out = jw::report::exportReport(session_->project(), comparisonId, opt);
+  progress.reset();
+  for (const QString& n : out.notes) log_->append(n);
+  if (!out.ok) {
+    const QString why = out.cancelled ? tr("report export cancelled; no file written") : out.error;
+    log_->append(tr("Report of comparison %1 not written: %2").arg(comparisonId).arg(why),
+                 out.cancelled ? LogPanel::Level::Info : LogPanel::Level::Error);
+    if (error) *error = why;
+    return false;
+  }
+  log_->append(tr("Report of comparison %1 written: %2").arg(comparisonId).arg(out.written.join(QStringLiteral(", "))));
+  return true;
+}
+
+void MainWindow::exportReportDialog(qint64 comparisonId) {
+  if (comparisonId <= 0) comparisonId = currentComparisonId_;
+  if (!session_ || comparisonId <= 0) {
+    QMessageBox::information(this, tr("Export Report"),
+                             tr("A report is made from a stored comparison. Save the comparison shown "
+                                "(Simulation > Save Comparison) or open one from the project tree first."));
+    return;
+  }
+  QString filter = tr("PDF report (*.pdf)");
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export Report"),
+                                                    dialogFolder() + QStringLiteral("/report.pdf"),
+                                                    tr("PDF report (*.pdf);;HTML report (*.html)"), &filter);
+  if (path.isEmpty()) return;
+  const bool html = path.endsWith(QStringLiteral(".html"), Qt::CaseInsensitive) ||
+                    path.endsWith(QStringLiteral(".htm"), Qt::CaseInsensitive) || filter.contains(QStringLiteral("HTML"));
+  QString error;
+  if (!exportReport(comparisonId, html ? QString() : path, html ? path : QString(), &error) &&
+      !error.contains(tr("cancelled")))
+    QMessageBox::warning(this, tr("Export Report"), error);
 }
 
 bool MainWindow::importFiles(const QStringList& files, QString* error) {
@@ -664,6 +727,7 @@ void MainWindow::treeContextMenu(const QPoint& pos) {
   } else if (kind == ProjectTreeModel::ComparisonKind) {
     const qint64 id = idx.data(ProjectTreeModel::IdRole).toLongLong();
     menu.addAction(tr("Open comparison"), this, [this, id] { openComparison(id); });
+    menu.addAction(tr("Export report…"), this, [this, id] { exportReportDialog(id); });
   } else if (kind == ProjectTreeModel::SimulationKind) {
     const qint64 id = idx.data(ProjectTreeModel::IdRole).toLongLong();
     menu.addAction(tr("Show only this run"), this, [this, id] {

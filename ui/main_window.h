@@ -58,6 +58,12 @@ class MainWindow : public QMainWindow {
   int comparisonsShown() const { return comparisonsShown_; }
   qint64 saveComparison(const QString& name);
   bool openComparison(qint64 comparisonId);
+  // The stored comparison last opened or saved (0: none); File > Export report exports it.
+  qint64 currentComparisonId() const { return currentComparisonId_; }
+  // Exports a stored comparison as a report (no dialogs; PDF/HTML/CSV as the options say).
+  // False and `error` on failure; nothing partial is left behind (see jw::report).
+  bool exportReport(qint64 comparisonId, const QString& pdfPath, const QString& htmlPath = {},
+                    QString* error = nullptr);
   // Imports measured files into the project (no dialog); false and `error` on a parse error.
   bool importFiles(const QStringList& files, QString* error = nullptr);
 
@@ -78,6 +84,7 @@ class MainWindow : public QMainWindow {
   void openProjectDialog();
   void saveAsDialog();
   void importDialog(const QStringList& files = {});
+  void exportReportDialog(qint64 comparisonId = 0);  // 0: the current comparison
   void about();
 
  signals:
@@ -121,6 +128,7 @@ class MainWindow : public QMainWindow {
   QThreadPool comparisonPool_;
   int comparisonTicket_ = 0;
   int comparisonsShown_ = 0;
+  qint64 currentComparisonId_ = 0;
   int comparisonPending_ = 0;  // what the 3D view shows, to skip redrawing the same
 };
 

@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QFile>
 #include <QLineSeries>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -175,7 +176,6 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   a->setCursorAngle(181.0);
   QTest::qWait(150);
   QVERIFY(w.grab().save("screenshots/comparison.png"));
-  QVERIFY(w.grab().save(JW_SOURCE_DIR "/docs/comparison.png"));
   // Pan and wheel zoom move the range.
   a->panByAngle(20.0);
   QCOMPARE(a->visibleFrom_deg(), 140.0);
@@ -246,6 +246,32 @@ void TestComparison::reopeningTheProjectRestoresComparisonAndView() {
   QVERIFY(w.waitForComparison());
   QCOMPARE(w.accelerationChart()->visibleFrom_deg(), 120.0);
   QCOMPARE(w.accelerationChart()->curveCount(), 5);
+
+  // File > Export report exports the comparison just opened.
+  QCOMPARE(w.currentComparisonId(), comparisons.front().id);
+  QVERIFY(w.findChild<QAction*>("exportReportAction"));
+  const QString pdf = dir_.filePath("from-gui.pdf");
+  QString error;
+  QVERIFY2(w.exportReport(w.currentComparisonId(), pdf, {}, &error), qPrintable(error));
+  QFile f(pdf);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  QVERIFY(f.read(5) == "%PDF-");
+  QProcess text;
+  text.start("pdftotext", {pdf, "-"});
+  QVERIFY(text.waitForFinished(30000));
+  QVERIFY2(QString::fromUtf8(text.readAllStandardOutput()).contains("Scheme 2 and 3 against the rig"), "comparison name");
+  // An unwritable path: a clear error and no file.
+  const QString bad = dir_.filePath("no-such-folder/report.pdf");
+  QVERIFY(!w.exportReport(w.currentComparisonId(), bad, {}, &error));
+  QVERIFY2(!error.isEmpty(), "an error is given");
+  QVERIFY(!QFile::exists(bad));
+  // Once the view no longer shows the stored comparison there is nothing to export.
+  jw::ui::ComparisonSelection s = w.selection();
+  s.simulationIds.pop_back();
+  w.setSelection(s);
+  QCOMPARE(w.currentComparisonId(), qint64(0));
+  QVERIFY(!w.exportReport(w.currentComparisonId(), pdf, {}, &error));
+  QVERIFY2(error.contains("comparison"), qPrintable(error));
 }
 
 int main(int argc, char** argv) {
