@@ -1,24 +1,36 @@
-// jointwear-cli demo-project PATH: writes the default project (the reference
-// study with its schemes) headless, as the GUI does on first start.
+// jointwear-cli demo-project PATH: writes the complete default project
+// headless: the reference study with its schemes, every scheme simulated, the
+// synthetic demo experiments (schemes 1-3, three trials each, labelled
+// synthetic) and one stored comparison per demo experiment.
 #include <iostream>
 
 #include <QString>
 
 #include "cli_command.h"
-#include "db/default_project.h"
+#include "db/demo_experiment.h"
 
 namespace {
 
 int run(const std::vector<std::string>& argv) {
-  jw::cli::Args args(argv, {}, {});
+  jw::cli::Args args(argv, {}, {"quiet"});
   if (args.positional().size() != 1) throw jw::cli::UsageError("expected one PATH");
   const QString path = QString::fromStdString(args.positional()[0]);
-  const qint64 study = jw::db::createDefaultProject(path);
-  std::cout << "wrote " << args.positional()[0] << " (study " << study << ", schemes 0-3)\n";
+  const bool quiet = args.has("quiet");
+  const auto d = jw::db::createDemoProject(path, [quiet](const QString& line) {
+    if (!quiet) std::cout << line.toStdString() << "\n" << std::flush;
+    return true;
+  });
+  std::cout << "wrote " << args.positional()[0] << " (study " << d.study_id << ", " << d.simulation_ids.size()
+            << " simulations, " << d.experiment_ids.size() << " synthetic demo experiments, comparisons";
+  for (qint64 c : d.comparison_ids) std::cout << " " << c;
+  std::cout << ")\n";
   return 0;
 }
 
-const jw::cli::CliRegistration reg({"demo-project", "demo-project PATH",
-                                    "Write the default project (reference study and its schemes) to PATH.", run});
+const jw::cli::CliRegistration reg(
+    {"demo-project", "demo-project PATH [--quiet]",
+     "Write the default project to PATH: reference study, schemes 0-3 simulated, synthetic demo experiments "
+     "(schemes 1-3) and their comparisons.",
+     run});
 
 }  // namespace
