@@ -1,8 +1,9 @@
 # The workbench widgets: Qt 6 Widgets, Qt Charts, and VTK rendered inside a QOpenGLWidget.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 file(GLOB_RECURSE JW_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# ui/report/ is its own library (jw_report): the CLI links it without the widgets.
-list(FILTER JW_UI_SOURCES EXCLUDE REGEX "/report/")
+# ui/report/ is its own library (jw_report): the CLI links it without the widgets. It also
+# holds comparison_data.cpp (what a comparison shows), which the view and the report share.
+list(FILTER JW_UI_SOURCES EXCLUDE REGEX "/report/|/comparison_data.cpp$")
 add_subdirectory(report)
 add_library(jw_ui STATIC ${JW_UI_SOURCES})
 target_link_libraries(jw_ui PUBLIC jw_db jw_core

@@ -157,6 +157,9 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
       for (double a : ec.average.angle_rad) m.angle_deg.push_back(a * 180.0 / std::numbers::pi);
       m.accel_mps2 = ec.average.mean;
       m.accelSpread_mps2 = ec.average.stddev;
+      m.processingNotes = ec.notes;
+      m.trialsAveraged = ec.average.curves;
+      m.steadySpeed_radps = ec.steady_speed_radps;
       try {  // displacement, if the rig recorded it
         m.disp_m = db::experimentCurve(p, sel.experimentId, "disp_x_m", 360).average.mean;
       } catch (const std::exception&) {

@@ -1,9 +1,9 @@
 #pragma once
-// What the comparison view shows, gathered from the project database and core: the
+// What the comparison view and the report show, gathered from the project database and core: the
 // curves of an experiment (mean with the trial spread) and of simulations over one
 // crank cycle, the reference (ideal-joint) curve, residuals and the Table-7
 // statistics. Everything here is read or computed by db/core functions; the view
-// only draws it.
+// and the report only draw it. Compiled into jw_report (no widgets), which jw_ui links.
 #include <QColor>
 #include <QString>
 #include <QStringList>
@@ -31,6 +31,11 @@ struct SourceCurves {
   std::vector<double> angle_deg;
   std::vector<double> accel_mps2, disp_m, vel_mps;  // empty when the source lacks the quantity
   std::vector<double> accelSpread_mps2;             // experiment: spread between trials
+  // Experiment: how the mean was formed (the importer's and trimmer's notes, trials averaged,
+  // mean steady crank speed), for the report's provenance.
+  QStringList processingNotes;
+  int trialsAveraged = 0;
+  double steadySpeed_radps = 0.0;
 };
 
 struct ResidualCurve {

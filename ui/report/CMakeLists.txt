@@ -4,6 +4,7 @@
 # `jointwear-cli report` (without the rest of jw_ui).
 find_package(X11 REQUIRED)
 file(GLOB JW_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(APPEND JW_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../comparison_data.cpp)
 add_library(jw_report STATIC ${JW_REPORT_SOURCES})
 target_link_libraries(jw_report PUBLIC jw_db jw_core Qt6::Gui Qt6::Widgets Qt6::Charts Qt6::Svg ${VTK_LIBRARIES}
   PRIVATE X11::X11)

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/sim/result_channels.h"
 #include "db/comparison_store.h"
 #include "db/experiment_statistics.h"
+#include "ui/comparison_data.h"
 #include "jw/version.h"
 
 namespace jw::report {
@@ -62,10 +62,6 @@ void flatten(const QString& prefix, const QJsonObject& o, std::vector<Parameter>
   }
 }
 
-double studySpeedRpm(const QByteArray& studyJson) {
-  return QJsonDocument::fromJson(studyJson).object().value("driver").toObject().value("speed_rpm").toDouble(60.0);
-}
-
 // The explain block: the statistics JSON itself or one of its members, if it has rms_before_mps2.
 QJsonObject findLoopClosure(const QJsonObject& stats) {
   if (stats.contains("rms_before_mps2")) return stats;
@@ -98,17 +94,6 @@ std::vector<Parameter> flattenStudy(const QByteArray& studyJson) {
   flatten({}, QJsonDocument::fromJson(studyJson).object(), out);
   std::sort(out.begin(), out.end(), [](const Parameter& a, const Parameter& b) { return a.path < b.path; });
   return out;
-}
-
-QColor schemeColour(const QString& key, bool measured) {
-  if (measured) return QColor(0x6a, 0x3d, 0x9a);
-  if (key == QLatin1String("0")) return QColor(0x30, 0x30, 0x30);
-  if (key == QLatin1String("1")) return QColor(0x1f, 0x77, 0xb4);
-  if (key == QLatin1String("2")) return QColor(0xd6, 0x27, 0x28);
-  if (key == QLatin1String("3")) return QColor(0x2c, 0xa0, 0x2c);
-  static const QColor other[] = {QColor(0xff, 0x7f, 0x0e), QColor(0x17, 0xbe, 0xcf), QColor(0xbc, 0xbd, 0x22),
-                                 QColor(0x7f, 0x7f, 0x7f)};
-  return other[static_cast<size_t>(qHash(key)) % 4];
 }
 
 std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& m) {
@@ -153,13 +138,7 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     out.comparisonNotes = q.value(4).toString();
   }
 
-  // Simulations: what ran (study, engine, solver settings), its last crank cycle and wear maps.
-  struct Cycle {
-    qint64 id;
-    QString scheme;
-    sim::CrankCycle cycle;
-  };
-  std::vector<Cycle> cycles;
+  // Simulations: what ran (study, engine, solver settings) and their wear maps, in scheme order.
   for (qint64 id : db::comparisonSimulations(p, comparisonId)) {
     SimulationPart s;
     s.info = db::loadSimulation(p, id);
@@ -170,55 +149,31 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
         s.quadrantMax_m = quadrantMaxDepth_m(m);
         break;
       }
-    if (s.info.status == QLatin1String("done")) {
-      try {
-        cycles.push_back({id, s.info.scheme_key, sim::lastCrankCycle(db::loadSimulationChannels(p, id))});
-      } catch (const std::exception& e) {
-        out.notes << QObject::tr("simulation %1: %2").arg(id).arg(QString::fromStdString(e.what()));
-      }
-    } else {
-      out.notes << QObject::tr("simulation %1 is %2: no curve").arg(id).arg(s.info.status);
-    }
     out.simulations.push_back(std::move(s));
   }
   std::stable_sort(out.simulations.begin(), out.simulations.end(), [](const SimulationPart& a, const SimulationPart& b) {
     return a.info.scheme_key < b.info.scheme_key;
   });
-  std::stable_sort(cycles.begin(), cycles.end(), [](const Cycle& a, const Cycle& b) { return a.scheme < b.scheme; });
-  if (!out.simulations.empty()) out.crankSpeed_rpm = studySpeedRpm(out.simulations.front().info.study_json);
-  const double omega = out.crankSpeed_rpm * 2.0 * std::numbers::pi / 60.0;
 
-  // The reference: the scheme 0 simulation if the comparison has one, else the closed form.
-  const Cycle* ideal = nullptr;
-  for (const Cycle& c : cycles)
-    if (c.scheme == QLatin1String("0")) ideal = &c;
-  Series ref;
-  ref.kind = QStringLiteral("ideal");
-  ref.schemeKey = QStringLiteral("0");
-  ref.colour = schemeColour(ref.schemeKey);
-  ref.dashed = true;
-  if (ideal) {
-    ref.id = ideal->id;
-    ref.label = QObject::tr("Scheme 0 ideal (sim %1)").arg(ideal->id);
-    ref.angle_deg = ideal->cycle.angle_deg;
-    ref.accel_mps2 = ideal->cycle.accel_mps2;
-  } else {
-    ref.label = QObject::tr("Ideal (closed form)");
-    ref.angle_deg = sim::crankGrid_deg(720);
-    std::vector<double> rad;
-    for (double d : ref.angle_deg) rad.push_back(d * std::numbers::pi / 180.0);
-    ref.accel_mps2 = db::idealJointAcceleration(rad, omega);
+  // The curves, residuals and computed Table-7 rows are the comparison view's (one implementation).
+  ui::ComparisonSelection sel;
+  sel.experimentId = experimentId;
+  for (const auto& s : out.simulations) sel.simulationIds.push_back(s.info.id);
+  const ui::ComparisonData shown = ui::buildComparison(p, sel);
+  out.crankSpeed_rpm = shown.crankSpeed_rpm;
+  out.notes << shown.notes;
+  const ui::SourceCurves* measuredCurve = nullptr;
+  for (const ui::SourceCurves& c : shown.sources) {
+    if (c.kind == QLatin1String("experiment")) measuredCurve = &c;
+    out.accel.push_back({c.label, c.kind, c.schemeKey, c.id, c.colour, c.dashed, c.angle_deg, c.accel_mps2,
+                         c.accelSpread_mps2});
   }
-  auto idealAt = [&](const std::vector<double>& grid_deg) {
-    if (ideal) return sim::sampleAtAngles(ideal->cycle.angle_deg, ideal->cycle.accel_mps2, grid_deg);
-    std::vector<double> rad;
-    for (double d : grid_deg) rad.push_back(d * std::numbers::pi / 180.0);
-    return db::idealJointAcceleration(rad, omega);
-  };
-  out.accel.push_back(ref);
-
+  for (const ui::ResidualCurve& r : shown.residuals)
+    out.residuals.push_back({r.label, QStringLiteral("residual"), {}, 0, r.colour, false, r.angle_deg, r.residual_mps2, {}});
   std::vector<StatisticsRow> computed;
-  const Series* measuredSeries = nullptr;
+  for (const auto& r : shown.rows)
+    computed.push_back({QString::fromStdString(r.scheme), QString::fromStdString(r.source), r.stats});
+
   if (experimentId > 0) {
     MeasuredPart m;
     m.info = db::loadExperiment(p, experimentId);
@@ -243,10 +198,9 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     }
     for (const auto& w : m.wear)
       if (!(m.maxDepth_m >= w.max_depth_m)) m.maxDepth_m = w.max_depth_m;
-    try {
-      const signal::TrimOptions trim;
-      const db::ExperimentCurve ec = db::experimentCurve(p, experimentId, "accel_x_mps2", 360, trim);
-      m.processing << ec.notes;
+    if (measuredCurve) {
+      const signal::TrimOptions trim;  // what experimentCurve uses
+      m.processing << measuredCurve->processingNotes;
       m.processing << QObject::tr("trimming: start/stop removed where the crank speed leaves %1 % of its median "
                                   "(centred difference over %2 s)")
                           .arg(100.0 * trim.speed_tolerance)
@@ -254,59 +208,10 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
       m.processing << QObject::tr("averaging: each trial resampled onto 360 points per crank revolution and averaged "
                                   "over its complete cycles; then %1 trial means averaged with equal weight; the "
                                   "band is the standard deviation between trials; mean steady crank speed %2 rad/s")
-                          .arg(ec.average.curves)
-                          .arg(ec.steady_speed_radps, 0, 'g', 6);
-      Series s;
-      s.kind = QStringLiteral("experiment");
-      s.schemeKey = ec.scheme;
-      s.id = experimentId;
-      s.label = QObject::tr("Measured, %1 trials").arg(ec.average.curves);
-      s.colour = schemeColour(ec.scheme, true);
-      for (double a : ec.average.angle_rad) s.angle_deg.push_back(a * 180.0 / std::numbers::pi);
-      s.accel_mps2 = ec.average.mean;
-      s.spread_mps2 = ec.average.stddev;
-      computed.push_back({ec.scheme, QStringLiteral("experiment %1").arg(experimentId), ec.stats});
-      out.accel.push_back(std::move(s));
-      measuredSeries = &out.accel.back();
-    } catch (const std::exception& e) {
-      out.notes << QObject::tr("experiment %1: %2").arg(experimentId).arg(QString::fromStdString(e.what()));
+                          .arg(measuredCurve->trialsAveraged)
+                          .arg(measuredCurve->steadySpeed_radps, 0, 'g', 6);
     }
     out.measured = std::move(m);
-  }
-
-  const Series measuredCopy = measuredSeries ? *measuredSeries : Series{};
-  const bool hasMeasured = measuredSeries != nullptr;
-  measuredSeries = nullptr;  // out.accel grows below
-  for (const Cycle& c : cycles) {
-    const std::vector<double> idealHere = idealAt(c.cycle.angle_deg);
-    computed.push_back({c.scheme, QStringLiteral("simulation %1").arg(c.id),
-                        signal::computeCurveStatistics(c.cycle.accel_mps2, &idealHere)});
-    if (&c == ideal) continue;
-    Series s;
-    s.kind = QStringLiteral("simulation");
-    s.schemeKey = c.scheme;
-    s.id = c.id;
-    s.label = QObject::tr("Scheme %1 (sim %2)").arg(c.scheme).arg(c.id);
-    s.colour = schemeColour(c.scheme);
-    s.angle_deg = c.cycle.angle_deg;
-    s.accel_mps2 = c.cycle.accel_mps2;
-    Series r;
-    r.kind = QStringLiteral("residual");
-    r.schemeKey = c.scheme;
-    r.id = c.id;
-    r.colour = s.colour;
-    if (hasMeasured) {
-      r.label = QObject::tr("measured − sim %1").arg(c.id);
-      r.angle_deg = measuredCopy.angle_deg;
-      const auto simHere = sim::sampleAtAngles(s.angle_deg, s.accel_mps2, r.angle_deg);
-      for (size_t k = 0; k < simHere.size(); ++k) r.accel_mps2.push_back(measuredCopy.accel_mps2[k] - simHere[k]);
-    } else {
-      r.label = QObject::tr("sim %1 − reference").arg(c.id);
-      r.angle_deg = s.angle_deg;
-      for (size_t k = 0; k < idealHere.size(); ++k) r.accel_mps2.push_back(s.accel_mps2[k] - idealHere[k]);
-    }
-    out.residuals.push_back(std::move(r));
-    out.accel.push_back(std::move(s));
   }
 
   // Table 7: the rows stored with the comparison, else the ones computed here.

@@ -94,6 +94,4 @@ ReportData gatherReport(db::Project& project, qint64 comparisonId);
 // stored on the polar/azimuth grid about the socket's z axis.
 std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
 
-QColor schemeColour(const QString& schemeKey, bool measured = false);
-
 }  // namespace jw::report
