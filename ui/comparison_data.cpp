@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "core/rssp/rssp_closed_form.h"
 #include "core/sim/result_channels.h"
@@ -143,7 +144,8 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
   out.sources.push_back(ref);
 
   // The experiment: mean over trials with the spread between them.
-  const SourceCurves* measured = nullptr;
+  // An index, not a pointer: out.sources grows below (a pointer would dangle).
+  std::optional<std::size_t> measuredIndex;
   if (sel.experimentId > 0) {
     try {
       const db::ExperimentCurve ec = db::experimentCurve(p, sel.experimentId, "accel_x_mps2", 360);
@@ -171,7 +173,7 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
       out.notes << ec.notes;
       out.rows.push_back({ec.scheme.toStdString(), "experiment " + std::to_string(sel.experimentId), ec.stats});
       out.sources.push_back(std::move(m));
-      measured = &out.sources.back();
+      measuredIndex = out.sources.size() - 1;
     } catch (const std::exception& e) {
       out.notes << QObject::tr("experiment %1: %2").arg(sel.experimentId).arg(QString::fromStdString(e.what()));
     }
@@ -196,7 +198,8 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
     // Residual: measured minus simulated on the measured grid, else simulated minus ideal.
     ResidualCurve r;
     r.colour = c.colour;
-    if (measured) {
+    if (measuredIndex) {
+      const SourceCurves* measured = &out.sources[*measuredIndex];
       r.label = QObject::tr("measured − %1").arg(c.label);
       r.angle_deg = measured->angle_deg;
       const auto simHere = sim::sampleAtAngles(c.angle_deg, c.accel_mps2, measured->angle_deg);

@@ -21,6 +21,7 @@
 #include <QTreeWidget>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -224,6 +225,32 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   const auto img = w.shellView()->grabFramebuffer();
   QVERIFY(jw::test::imageStats(img).distinctColours > 100);
 
+  // Every residual is the measured mean minus that simulation, on the measured grid (checked
+  // here by interpolating the simulation's curve independently of the view's code).
+  {
+    const auto& d = v->data();
+    const jw::ui::SourceCurves* m = nullptr;
+    std::vector<const jw::ui::SourceCurves*> simCurves;
+    for (const auto& c : d.sources) {
+      if (c.kind == "experiment") m = &c;
+      if (c.kind == "simulation") simCurves.push_back(&c);
+    }
+    QVERIFY(m);
+    QCOMPARE(d.residuals.size(), simCurves.size());
+    for (size_t i = 0; i < simCurves.size(); ++i) {
+      const auto& sc = *simCurves[i];
+      for (size_t k : {size_t(10), m->angle_deg.size() / 2, m->angle_deg.size() - 7}) {
+        const double a = m->angle_deg[k];
+        const auto hi = std::lower_bound(sc.angle_deg.begin(), sc.angle_deg.end(), a);
+        QVERIFY(hi != sc.angle_deg.begin() && hi != sc.angle_deg.end());
+        const size_t j = size_t(hi - sc.angle_deg.begin());
+        const double f = (a - sc.angle_deg[j - 1]) / (sc.angle_deg[j] - sc.angle_deg[j - 1]);
+        const double simA = sc.accel_mps2[j - 1] + f * (sc.accel_mps2[j] - sc.accel_mps2[j - 1]);
+        QVERIFY2(std::abs(d.residuals[i].residual_mps2[k] - (m->accel_mps2[k] - simA)) < 1e-9,
+                 qPrintable(QString("residual %1 at %2 deg").arg(i).arg(a)));
+      }
+    }
+  }
   const qint64 saved = w.saveComparison("Scheme 2 and 3 against the rig");
   QVERIFY(saved > 0);
 }

@@ -163,13 +163,27 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
   out.crankSpeed_rpm = shown.crankSpeed_rpm;
   out.notes << shown.notes;
   const ui::SourceCurves* measuredCurve = nullptr;
+  // Short legend labels: a printed legend has less room than the view's.
+  std::vector<QString> simLabels;
   for (const ui::SourceCurves& c : shown.sources) {
-    if (c.kind == QLatin1String("experiment")) measuredCurve = &c;
-    out.accel.push_back({c.label, c.kind, c.schemeKey, c.id, c.colour, c.dashed, c.angle_deg, c.accel_mps2,
+    QString label = c.label;
+    if (c.kind == QLatin1String("experiment")) {
+      measuredCurve = &c;
+      label = QObject::tr("Measured, %1 trials").arg(c.trialsAveraged);
+    } else if (c.kind == QLatin1String("simulation")) {
+      label = QObject::tr("Scheme %1 (sim %2)").arg(c.schemeKey).arg(c.id);
+      simLabels.push_back(QObject::tr("sim %1").arg(c.id));
+    }
+    out.accel.push_back({label, c.kind, c.schemeKey, c.id, c.colour, c.dashed, c.angle_deg, c.accel_mps2,
                          c.accelSpread_mps2});
   }
-  for (const ui::ResidualCurve& r : shown.residuals)
-    out.residuals.push_back({r.label, QStringLiteral("residual"), {}, 0, r.colour, false, r.angle_deg, r.residual_mps2, {}});
+  for (std::size_t k = 0; k < shown.residuals.size(); ++k) {  // one per simulation curve, in order
+    const ui::ResidualCurve& r = shown.residuals[k];
+    const QString label = k < simLabels.size()
+                              ? (measuredCurve ? QObject::tr("measured − %1") : QObject::tr("%1 − reference")).arg(simLabels[k])
+                              : r.label;
+    out.residuals.push_back({label, QStringLiteral("residual"), {}, 0, r.colour, false, r.angle_deg, r.residual_mps2, {}});
+  }
   std::vector<StatisticsRow> computed;
   for (const auto& r : shown.rows)
     computed.push_back({QString::fromStdString(r.scheme), QString::fromStdString(r.source), r.stats});
