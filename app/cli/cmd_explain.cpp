@@ -1,53 +1,99 @@
-// jointwear-cli explain STUDY.json --scheme N TRIAL.csv [TRIAL.csv ...] --json OUT.json:
-// why the simulation does not match the rig: residual analysis, candidate
-// effects fitted by re-simulation, selection by likelihood ratio and BIC, the
-// error before and after. Prints a readable summary; writes the full report.
+// jointwear-cli explain: why the simulation does not match the rig: residual
+// analysis, candidate effects fitted by re-simulation, selection by likelihood
+// ratio and BIC, the error before and after. Prints a readable summary; writes
+// the full report (--json) and/or stores it in a comparison of a project
+// (--project P --comparison ID: statistics_json["loop_closure"]). Without
+// STUDY/TRIAL arguments the comparison supplies them: the study and scheme of
+// its simulation, the trials of its experiment.
 #include <fstream>
 #include <iostream>
+
+#include <QByteArray>
+#include <QString>
 
 #include "cli_command.h"
 #include "core/analysis/explain.h"
 #include "core/io/rig_recording.h"
 #include "core/study/study.h"
+#include "db/comparison_store.h"
 
 namespace {
 
 int run(const std::vector<std::string>& argv) {
-  jw::cli::Args args(argv, {"scheme", "json", "channel", "threads", "alpha", "max-effects"}, {"quiet"});
-  if (args.positional().size() < 2) throw jw::cli::UsageError("expected STUDY.json and at least one TRIAL.csv");
-  const std::string studyPath = args.positional()[0];
-  std::ifstream in(studyPath);
-  if (!in) throw std::runtime_error("cannot open " + studyPath);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto doc = jw::study::parseStudyJson(text, studyPath);
-  const int scheme = args.intValue("scheme", -1);
+  jw::cli::Args args(argv, {"scheme", "json", "channel", "threads", "alpha", "max-effects", "project", "comparison", "simulation"},
+                     {"quiet"});
+  const bool quiet = args.has("quiet");
+  const std::string channel = args.value("channel").value_or("accel_x_mps2");
+  const auto projectPath = args.value("project");
+  const qint64 comparisonId = args.intValue("comparison", 0);
+  if (projectPath.has_value() != (comparisonId > 0))
+    throw jw::cli::UsageError("--project and --comparison go together");
+  std::unique_ptr<jw::db::Project> project;
+  if (projectPath) project = jw::db::Project::open(QString::fromStdString(*projectPath));
+
+  nlohmann::json doc;
+  int scheme = args.intValue("scheme", -1);
   std::vector<jw::analysis::MeasuredTrial> trials;
-  for (std::size_t i = 1; i < args.positional().size(); ++i) {
-    const auto rec = jw::io::readRigCsv(args.positional()[i]);
-    auto t = jw::analysis::trialsFromRecording(rec, args.value("channel").value_or("accel_x_mps2"));
-    for (auto& x : t) {
-      if (!args.has("quiet")) std::cout << x.name << ": crank angle from " << x.angle_source << "\n";
-      trials.push_back(std::move(x));
+  nlohmann::json provenance = nlohmann::json::object();
+  if (args.positional().empty()) {
+    if (!project) throw jw::cli::UsageError("expected STUDY.json and at least one TRIAL.csv, or --project P --comparison ID");
+    const auto in = jw::db::loopClosureInput(*project, comparisonId, args.intValue("simulation", 0), channel);
+    doc = jw::study::parseStudyJson(in.study_json, "simulation " + std::to_string(in.simulation_id));
+    if (!args.has("scheme")) scheme = in.scheme;
+    trials = in.trials;
+    provenance = {{"comparison_id", comparisonId},
+                  {"experiment_id", in.experiment_id},
+                  {"simulation_id", in.simulation_id},
+                  {"scheme", in.scheme_key.toStdString()}};
+    if (!quiet)
+      std::cout << "comparison " << comparisonId << ": experiment " << in.experiment_id << " \""
+                << in.experiment_name.toStdString() << "\" (" << trials.size() << " trials) against simulation "
+                << in.simulation_id << " \"" << in.simulation_name.toStdString() << "\", scheme " << scheme << "\n";
+  } else {
+    if (args.positional().size() < 2) throw jw::cli::UsageError("expected STUDY.json and at least one TRIAL.csv");
+    const std::string studyPath = args.positional()[0];
+    std::ifstream in(studyPath);
+    if (!in) throw std::runtime_error("cannot open " + studyPath);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    doc = jw::study::parseStudyJson(text, studyPath);
+    for (std::size_t i = 1; i < args.positional().size(); ++i) {
+      const auto rec = jw::io::readRigCsv(args.positional()[i]);
+      auto t = jw::analysis::trialsFromRecording(rec, channel);
+      for (auto& x : t) {
+        if (!quiet) std::cout << x.name << ": crank angle from " << x.angle_source << "\n";
+        trials.push_back(std::move(x));
+      }
     }
+    provenance = {{"comparison_id", comparisonId}, {"study_file", studyPath}, {"scheme", std::to_string(scheme)}};
   }
   jw::analysis::ExplainOptions opt;
   opt.threads = args.intValue("threads", 2);
   opt.alpha = args.doubleValue("alpha", opt.alpha);
   opt.max_effects = args.intValue("max-effects", opt.max_effects);
-  if (!args.has("quiet")) opt.log = [](const std::string& s) { std::cout << s << "\n" << std::flush; };
+  if (!quiet) opt.log = [](const std::string& s) { std::cout << s << "\n" << std::flush; };
   const auto rep = jw::analysis::explain(doc, scheme, trials, opt);
   std::cout << "\n" << rep.summary();
+  nlohmann::json j = rep.toJson();
   if (auto out = args.value("json")) {
     std::ofstream os(*out);
     if (!os) throw std::runtime_error("cannot write " + *out);
-    os << rep.toJson().dump(2) << "\n";
+    os << j.dump(2) << "\n";
     std::cout << "wrote " << *out << "\n";
+  }
+  if (project) {
+    j["input"] = provenance;
+    jw::db::storeLoopClosure(*project, comparisonId, QByteArray::fromStdString(j.dump()));
+    std::cout << "stored in comparison " << comparisonId << " (statistics_json.loop_closure)\n";
   }
   return 0;
 }
 
 const jw::cli::CliRegistration reg(
-    {"explain", "explain STUDY.json --scheme N TRIAL.csv [TRIAL.csv ...] [--json OUT.json] [--channel accel_x_mps2]",
-     "Explain the residual between rig trials and the simulation: find, fit and report the missing effects.", run});
+    {"explain",
+     "explain STUDY.json --scheme N TRIAL.csv [TRIAL.csv ...] | explain --project P.jwdb --comparison ID "
+     "[--simulation SIM] [--json OUT.json] [--channel accel_x_mps2] [--quiet]",
+     "Explain the residual between rig trials and the simulation: find, fit and report the missing effects "
+     "(stored in the comparison with --project/--comparison).",
+     run});
 
 }  // namespace

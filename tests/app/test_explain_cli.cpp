@@ -14,8 +14,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSqlQuery>
+
 #include "core/analysis/synthetic_rig.h"
 #include "core/study/study.h"
+#include "db/comparison_store.h"
+#include "db/default_project.h"
+#include "db/measured_import.h"
 
 using json = nlohmann::json;
 
@@ -91,6 +98,62 @@ class TestExplainCli : public QObject {
     QVERIFY(std::abs(e["parameters"]["phase_deg"].get<double>() - 40.0) < 5.0);
     QVERIFY(r["rms_after_mps2"].get<double>() < 1.3 * r["noise_floor_mps2"].get<double>());
     QVERIFY(r["rms_before_mps2"].get<double>() > r["rms_after_mps2"].get<double>());
+  }
+
+  // explain --project P --comparison ID without STUDY/TRIAL: the comparison's
+  // simulation gives the study and scheme, its experiment the trials; the report
+  // lands in statistics_json["loop_closure"] with the other keys kept.
+  void explainsAStoredComparisonAndStoresTheReport() {
+    QTemporaryDir tmp;
+    const QString project = tmp.filePath("p.jwdb");
+    qint64 comparison = 0;
+    {
+      const qint64 study = jw::db::createDefaultProject(project);
+      auto p = jw::db::Project::open(project);
+      const qint64 sim = jw::db::queueScheme(*p, study, "0");
+      QVERIFY(jw::db::executeSimulation(*p, sim).status == jw::db::SimulationStatus::Done);
+      std::ifstream in(kStudy.toStdString());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      jw::analysis::SyntheticRigOptions o;
+      o.scheme = 0;
+      o.seed = 21;
+      o.effects = {{"driver", {{"type", "speed_harmonics_of_angle"},
+                               {"harmonics", json::array({{{"order", 3}, {"relative_amplitude", 0.04}, {"phase_deg", -30.0}}})}}}};
+      QStringList files;
+      for (const auto& f : jw::analysis::makeSyntheticRig(jw::study::parseStudyJson(text, "ref"), o)) {
+        files << tmp.filePath(QString::fromStdString(f.name));
+        std::ofstream(files.back().toStdString()) << f.csv;
+      }
+      const auto imp = jw::db::importMeasuredFiles(*p, files);
+      QCOMPARE(imp.experiment_ids.size(), std::size_t(1));
+      comparison = jw::db::addComparison(*p, "c", imp.experiment_ids[0], {sim}, R"({"rows":[],"marker":7})");
+    }
+    QProcess bad;
+    bad.start(kCli, {"explain", "--project", project, "--comparison", "999", "--quiet"});
+    QVERIFY(bad.waitForFinished(60000));
+    QVERIFY(bad.exitCode() != 0);
+    QVERIFY2(QString::fromLocal8Bit(bad.readAllStandardError()).contains("no comparison 999"), "error names the comparison");
+
+    QProcess p;
+    p.start(kCli, {"explain", "--project", project, "--comparison", QString::number(comparison), "--quiet"});
+    QVERIFY(p.waitForFinished(300000));
+    const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
+    qInfo().noquote() << out.right(1200);
+    QVERIFY2(p.exitCode() == 0, qPrintable(QString::fromLocal8Bit(p.readAllStandardError())));
+    QVERIFY(out.contains(QString("stored in comparison %1").arg(comparison)));
+
+    auto db = jw::db::Project::open(project);
+    const QJsonObject st = QJsonDocument::fromJson(jw::db::loadComparison(*db, comparison).statistics_json).object();
+    QCOMPARE(st.value("marker").toInt(), 7);  // the other keys kept
+    QVERIFY(st.value("rows").isArray());
+    const json lc = json::parse(QJsonDocument(st.value("loop_closure").toObject()).toJson().toStdString());
+    QCOMPARE(lc["input"]["comparison_id"].get<qint64>(), comparison);
+    QCOMPARE(QString::fromStdString(lc["input"]["scheme"].get<std::string>()), QString("0"));
+    QCOMPARE(lc["effects"].size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(lc["effects"][0]["id"].get<std::string>()), QString("drive_speed_ripple"));
+    QCOMPARE(lc["effects"][0]["parameters"]["order"].get<int>(), 3);
+    QVERIFY(std::abs(lc["effects"][0]["parameters"]["relative_amplitude"].get<double>() - 0.04) < 0.004);
+    QVERIFY(lc["rms_after_mps2"].get<double>() < 1.3 * lc["noise_floor_mps2"].get<double>());
   }
 };
 
