@@ -306,13 +306,17 @@ class Analysis {
     std::vector<Sim> out(studies.size());
     std::atomic<std::size_t> next{0};
     auto work = [&] {
-      for (std::size_t i; (i = next++) < studies.size();) out[i] = runSim(studies[i], cycles, pseudo_, omega_);
+      for (std::size_t i; (i = next++) < studies.size();) {
+        if (opt_.cancelled && opt_.cancelled()) break;
+        out[i] = runSim(studies[i], cycles, pseudo_, omega_);
+      }
     };
     const int nt = std::max(1, std::min<int>(opt_.threads, static_cast<int>(studies.size())));
     std::vector<std::thread> pool;
     for (int i = 1; i < nt; ++i) pool.emplace_back(work);
     work();
     for (auto& th : pool) th.join();
+    if (opt_.cancelled && opt_.cancelled()) throw ExplainCancelled();
     sims_ += static_cast<int>(studies.size());
     for (auto& s : out) harmonics(s);
     return out;

@@ -23,6 +23,7 @@
 //     uncertainty, the evidence, the runner-up candidates, and what no candidate
 //     explains.
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,7 @@ struct ExplainOptions {
   int refine_top = 3;       // candidates refined by the nonlinear fit after the linearised screening
   int max_iterations = 8;   // Levenberg-Marquardt iterations per fit
   std::function<void(const std::string&)> log;  // progress lines
+  std::function<bool()> cancelled;  // true: stop between engine runs (explain throws ExplainCancelled)
 };
 
 struct FittedParameter {
@@ -93,6 +95,10 @@ struct ExplainReport {
   std::vector<std::string> notes;
   nlohmann::json toJson() const;
   std::string summary() const;
+};
+
+struct ExplainCancelled : std::runtime_error {
+  ExplainCancelled() : std::runtime_error("explain: cancelled") {}
 };
 
 ExplainReport explain(const nlohmann::json& studyDoc, int scheme, const std::vector<MeasuredTrial>& trials,
