@@ -9,6 +9,7 @@
 
 #include "core/sim/driven_run.h"
 #include "core/study/study.h"
+#include "reference_csv.h"
 
 using namespace jw;
 
@@ -21,27 +22,9 @@ struct Series {
   std::vector<double> t, x;
 };
 
-// Two-column CSV with '#' comment lines and one header line.
 Series readReference(const std::string& path) {
-  std::ifstream in(path);
-  Series s;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::istringstream ls(line);
-    double t, x;
-    char comma;
-    if (ls >> t >> comma >> x) {
-      s.t.push_back(t);
-      s.x.push_back(x);
-    }
-  }
-  return s;
+  auto c = jwtest::readReferenceCsv(path);
+  return {c.at("time_s"), c.at("slider_x_m")};
 }
 
 }  // namespace

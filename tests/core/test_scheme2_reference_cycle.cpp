@@ -13,6 +13,7 @@
 
 #include "core/sim/driven_run.h"
 #include "core/study/study.h"
+#include "reference_csv.h"
 
 using namespace jw;
 
@@ -26,28 +27,9 @@ struct Reference {
 };
 
 Reference readReference() {
-  std::ifstream in(kRef);
-  Reference r;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ls(line);
-    double v[9];
-    for (double& x : v) ls >> x;
-    if (!ls) continue;
-    r.angle_deg.push_back(v[0]);
-    r.a_mps2.push_back(v[1]);
-    r.x_m.push_back(v[2]);
-    r.ideal_a_mps2.push_back(v[3]);
-    r.force_N.push_back(v[5]);
-  }
-  return r;
+  auto c = jwtest::readReferenceCsv(kRef);
+  return {c.at("crank_angle_deg"), c.at("slider_a_mps2"), c.at("slider_x_m"), c.at("ideal_a_mps2"),
+          c.at("contact_force_N")};
 }
 
 // Linear interpolation of y(angle) at angle q, periodic over 360 degrees.
