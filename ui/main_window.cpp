@@ -41,12 +41,14 @@
 #include "db/measured_import.h"
 #include "db/project_items.h"
 #include "db/study_store.h"
+#include "db/sweep_store.h"
 #include "jw/version.h"
 #include "ui/acceleration_chart.h"
 #include "ui/comparison_view.h"
 #include "ui/import_dialog.h"
 #include "ui/run_panel.h"
 #include "ui/study_form.h"
+#include "ui/sweep_view.h"
 #include "ui/log_panel.h"
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
@@ -79,7 +81,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter_->addWidget(shellView_);
   splitter_->setStretchFactor(0, 3);
   splitter_->setStretchFactor(1, 2);
-  setCentralWidget(splitter_);
+  sweepView_ = new SweepView;
+  sweepView_->setObjectName(QStringLiteral("sweepView"));
+  centralTabs_ = new QTabWidget;
+  centralTabs_->setObjectName(QStringLiteral("centralTabs"));
+  centralTabs_->setDocumentMode(true);
+  centralTabs_->addTab(splitter_, tr("Comparison"));
+  centralTabs_->addTab(sweepView_, tr("Sweep"));
+  setCentralWidget(centralTabs_);
+  // A sweep's run opens like any simulation: shown alone in the comparison.
+  connect(sweepView_, &SweepView::openSimulationRequested, this, [this](qint64 simulationId) {
+    ComparisonSelection s = selection_;
+    s.simulationIds = {simulationId};
+    setSelection(s);
+    centralTabs_->setCurrentWidget(splitter_);
+    log_->append(tr("Opened simulation %1 of the sweep").arg(simulationId));
+  });
 
   treeModel_ = new ProjectTreeModel(this);
   tree_ = new QTreeView;
@@ -168,6 +185,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                                                             : idx.data(Qt::ToolTipRole).toString(),
                              8000);
     const int kind = idx.data(ProjectTreeModel::KindRole).toInt();
+    if (session_ && kind == ProjectTreeModel::SweepKind) {
+      showSweep(idx.data(ProjectTreeModel::IdRole).toLongLong());
+      return;
+    }
     if (!session_ || (kind != ProjectTreeModel::StudyKind && kind != ProjectTreeModel::SchemeKind)) return;
     const QModelIndex studyIdx = kind == ProjectTreeModel::StudyKind ? idx : idx.parent();
     const qint64 studyId = studyIdx.data(ProjectTreeModel::IdRole).toLongLong();
@@ -440,6 +461,68 @@ void MainWindow::refreshComparison() {
   }));
 }
 
+void MainWindow::showSweep(qint64 sweepId) {
+  if (!session_) return;
+  centralTabs_->setCurrentWidget(sweepView_);
+  // Read on the comparison worker with its own connection; the newest request wins.
+  const int ticket = ++sweepTicket_;
+  const QString path = session_->path();
+  struct Loaded {
+    jw::sweep::SweepTable table;
+    QString error;
+  };
+  auto* watcher = new QFutureWatcher<Loaded>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, sweepId] {
+    watcher->deleteLater();
+    if (ticket != sweepTicket_) return;
+    const Loaded l = watcher->result();
+    if (!l.error.isEmpty()) {
+      log_->append(tr("Cannot read sweep %1: %2").arg(sweepId).arg(l.error), LogPanel::Level::Error);
+      return;
+    }
+    sweepView_->setTable(l.table);
+    emit sweepShown(sweepId);
+  });
+  watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sweepId]() -> Loaded {
+    Loaded l;
+    try {
+      auto project = jw::db::Project::open(path);
+      l.table = jw::db::loadSweepTable(*project, sweepId);
+    } catch (const std::exception& e) {
+      l.error = QString::fromStdString(e.what());
+    }
+    return l;
+  }));
+}
+
+qint64 MainWindow::duplicateSchemeAsStudy(qint64 studyId, const QString& key) {
+  if (!session_) return 0;
+  try {
+    QString schemeName = tr("scheme %1").arg(key);
+    for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
+      if (s.key == key) schemeName = s.name;
+    const std::string base = jw::db::loadStudyJson(session_->project(), studyId).toStdString();
+    const QByteArray resolved = QByteArray::fromStdString(jw::db::schemeStudyJson(base, key.toStdString()));
+    const QString name = tr("%1 (copy)").arg(schemeName);
+    const qint64 id = jw::db::addStudy(session_->project(), name, resolved,
+                                       tr("scheme %1 of study %2, resolved, as a study of its own").arg(key).arg(studyId));
+    log_->append(tr("Stored scheme %1 of study %2 as study %3 \"%4\"").arg(key).arg(studyId).arg(id).arg(name));
+    refreshTree();
+    // Select it in the tree: the form opens it, ready for the variant's edits.
+    QStandardItem* studies = treeModel_->item(0);
+    for (int r = 0; studies && r < studies->rowCount(); ++r)
+      if (studies->child(r)->data(ProjectTreeModel::KindRole).toInt() == ProjectTreeModel::StudyKind &&
+          studies->child(r)->data(ProjectTreeModel::IdRole).toLongLong() == id)
+        tree_->setCurrentIndex(studies->child(r)->index());
+    if (studyForm_->studyId() != id) studyForm_->setStudy(id, name, resolved);
+    if (auto* dock = findChild<QDockWidget*>(QStringLiteral("studyDock"))) dock->raise();
+    return id;
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot duplicate scheme %1: %2").arg(key, QString::fromStdString(e.what())), LogPanel::Level::Error);
+    return 0;
+  }
+}
+
 bool MainWindow::waitForComparison(int timeout_ms) {
   QElapsedTimer t;
   t.start();
@@ -710,6 +793,7 @@ void MainWindow::treeContextMenu(const QPoint& pos) {
     const qint64 studyId = idx.parent().data(ProjectTreeModel::IdRole).toLongLong();
     const QString key = idx.data(ProjectTreeModel::IdRole).toString();
     menu.addAction(tr("Run scheme"), this, [this, studyId, key] { runScheme(studyId, key); });
+    menu.addAction(tr("Duplicate as new study"), this, [this, studyId, key] { duplicateSchemeAsStudy(studyId, key); });
     menu.addAction(tr("Run all schemes"), this, [this, studyId] { runAllSchemes(studyId); });
   } else if (kind == ProjectTreeModel::StudyKind) {
     const qint64 studyId = idx.data(ProjectTreeModel::IdRole).toLongLong();

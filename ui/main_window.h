@@ -13,6 +13,7 @@
 class QLabel;
 class QMenu;
 class QSplitter;
+class QTabWidget;
 class QStandardItem;
 class QTreeView;
 
@@ -25,6 +26,7 @@ class ProjectSession;
 class ProjectTreeModel;
 class RunPanel;
 class StudyForm;
+class SweepView;
 class VtkView;
 
 class MainWindow : public QMainWindow {
@@ -77,6 +79,15 @@ class MainWindow : public QMainWindow {
   RunPanel* runPanel() const { return runPanel_; }
   StudyForm* studyForm() const { return studyForm_; }
   QSplitter* centralSplitter() const { return splitter_; }
+  // The centre: the comparison (splitter with the 3D view) and the sweep view on tabs.
+  QTabWidget* centralTabs() const { return centralTabs_; }
+  SweepView* sweepView() const { return sweepView_; }
+  // Shows stored sweep `sweepId` in the sweep view; read off the GUI thread, sweepShown() when drawn.
+  void showSweep(qint64 sweepId);
+  // Stores scheme `schemeKey` of study `studyId`, resolved (base + patch, no schemes), as a
+  // new study and opens it in the study form; the variant is then edited there and stored.
+  // Returns the new study id, 0 and a log line on failure.
+  qint64 duplicateSchemeAsStudy(qint64 studyId, const QString& schemeKey);
   void refreshTree();
 
  public slots:
@@ -89,6 +100,7 @@ class MainWindow : public QMainWindow {
 
  signals:
   void comparisonShown();
+  void sweepShown(qint64 sweepId);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -113,6 +125,9 @@ class MainWindow : public QMainWindow {
   ProjectTreeModel* treeModel_ = nullptr;
   QTreeView* tree_ = nullptr;
   QSplitter* splitter_ = nullptr;
+  QTabWidget* centralTabs_ = nullptr;
+  SweepView* sweepView_ = nullptr;
+  int sweepTicket_ = 0;
   ComparisonView* comparison_ = nullptr;
   VtkView* shellView_ = nullptr;
   LogPanel* log_ = nullptr;

@@ -27,6 +27,7 @@ struct ProjectOutline {
   std::vector<OutlineItem> experiments;
   std::vector<OutlineItem> simulations;
   std::vector<OutlineItem> comparisons;
+  std::vector<OutlineItem> sweeps;  // name shows the done/failed counts
 };
 
 // Reads names from a jointwear-study JSON document; empty outline and `error` set on failure.

@@ -15,6 +15,7 @@
 #include "db/default_project.h"
 #include "db/project.h"
 #include "db/project_items.h"
+#include "db/sweep_store.h"
 
 namespace jw::ui {
 
@@ -68,6 +69,20 @@ ProjectOutline ProjectSession::outline() const {
   out.experiments = listOutline(p, jw::db::ItemKind::Experiment);
   out.simulations = listOutline(p, jw::db::ItemKind::Simulation);
   out.comparisons = listOutline(p, jw::db::ItemKind::Comparison);
+  for (const auto& sw : jw::db::listSweeps(p)) {
+    const auto& c = sw.counts;
+    QString name = QObject::tr("%1 (%2/%3 done").arg(sw.name).arg(c.done).arg(c.total);
+    if (c.failed > 0) name += QObject::tr(", %1 failed").arg(c.failed);
+    name += QLatin1Char(')');
+    out.sweeps.push_back({QString::number(sw.id), name,
+                          QObject::tr("Sweep %1 (%2), created %3: %4 done, %5 failed, %6 pending, %7 running")
+                              .arg(sw.id)
+                              .arg(sw.design, sw.created_at)
+                              .arg(c.done)
+                              .arg(c.failed)
+                              .arg(c.pending)
+                              .arg(c.running)});
+  }
   return out;
 }
 

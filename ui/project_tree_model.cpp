@@ -78,6 +78,10 @@ void ProjectTreeModel::setOutline(const ProjectOutline& outline) {
   addLeaves(comparisons, outline.comparisons, ComparisonKind, QStyle::SP_FileDialogContentsView,
             tr("none made yet"));
   appendRow(comparisons);
+
+  QStandardItem* sweeps = makeGroup(tr("Sweeps"), static_cast<int>(outline.sweeps.size()));
+  addLeaves(sweeps, outline.sweeps, SweepKind, QStyle::SP_FileDialogListView, tr("none run yet (jointwear-cli sweep)"));
+  appendRow(sweeps);
 }
 
 }  // namespace jw::ui

@@ -1,5 +1,5 @@
 #pragma once
-// The project tree: Studies (with their schemes), Experiments, Simulations, Comparisons.
+// The project tree: Studies (with their schemes), Experiments, Simulations, Comparisons, Sweeps.
 #include <QStandardItemModel>
 
 #include "ui/project_outline.h"
@@ -9,7 +9,7 @@ namespace jw::ui {
 class ProjectTreeModel : public QStandardItemModel {
   Q_OBJECT
  public:
-  enum Kind { GroupKind, StudyKind, SchemeKind, ExperimentKind, SimulationKind, ComparisonKind, EmptyKind };
+  enum Kind { GroupKind, StudyKind, SchemeKind, ExperimentKind, SimulationKind, ComparisonKind, EmptyKind, SweepKind };
   enum Role { KindRole = Qt::UserRole + 1, IdRole };
 
   explicit ProjectTreeModel(QObject* parent = nullptr);
