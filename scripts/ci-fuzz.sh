@@ -4,7 +4,8 @@
 # (the test fixtures' layouts). A crash, hang (-timeout), leak or OOM
 # (-rss_limit_mb) fails the script; the input is left in build-fuzz/artifacts/.
 # Turn it into a regression test: copy it to fuzz/regressions/<target>/ (replayed
-# by tests/core/test_fuzz_regressions.cpp on every ctest run).
+# by tests/core/test_fuzz_regressions.cpp on every ctest run) and, if the input
+# shows a new kind of damage, add a test naming its error (tests/core/test_io_*.cpp).
 #   JW_FUZZ_SECONDS=600 scripts/ci-fuzz.sh            # longer run
 #   JW_FUZZ_TARGETS="rig_csv wear" scripts/ci-fuzz.sh  # some targets only
 #   JW_FUZZ_RUNS=1000000 scripts/ci-fuzz.sh           # a fixed number of executions instead
@@ -32,18 +33,10 @@ for t in $TARGETS; do
   mkdir -p "$B/corpus/$t"
   limit=(-max_total_time="$SECONDS_PER")
   [ -n "${JW_FUZZ_RUNS:-}" ] && limit=(-runs="$JW_FUZZ_RUNS")
-  # libmatio (Debian 1.5.23) mallocs a variable's name and dimensions at the
-  # 32-bit sizes a header declares before checking them against the file; it
-  # touches only what it inflates, so such a malloc is virtual memory, not an
-  # OOM. The .mat target's malloc limit is above 4 GiB for that reason;
-  # core/io/mat_reader.cpp refuses variables whose data exceeds the limit.
-  # It also callocs (size_t)(int) of a negative length from a compressed
-  # variable's header; in production calloc returns NULL and libmatio refuses
-  # the file, so the .mat target runs with allocator_may_return_null=1 (as the
-  # application does) rather than aborting in ASan's allocator.
+  # The .mat target runs under the same limits as the others: the reader
+  # checks every size libmatio would allocate from (core/io/mat_reader.cpp).
   mlimit=1024
   target_asan=$ASAN_OPTIONS
-  if [ "$t" = mat ]; then mlimit=4200; target_asan=$ASAN_OPTIONS:allocator_may_return_null=1; fi
   log="$B/fuzz_$t.log"
   set +e
   ASAN_OPTIONS=$target_asan "$B/fuzz_$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=$mlimit -max_len=65536 \

@@ -1,6 +1,7 @@
 #include "core/io/mat_reader.h"
 
 #include <matio.h>
+#include <zlib.h>  // libmatio links it (matio.pc); compressed variables are checked inflated
 
 #include <algorithm>
 #include <cmath>
@@ -117,14 +118,112 @@ std::uint32_t u32(const unsigned char* p, bool swap) {
   return v;
 }
 
+// One element of a v5 file at p (before end): small (data in the tag) or
+// regular. False if it does not fit.
+struct V5Element {
+  std::uint32_t type = 0;
+  std::uint64_t bytes = 0;
+  const unsigned char* data = nullptr;
+  const unsigned char* next = nullptr;
+};
+bool readV5Element(const unsigned char* p, const unsigned char* end, bool swap, V5Element& e) {
+  if (end - p < 8) return false;
+  const std::uint32_t tag = u32(p, swap);
+  if (tag >> 16) {
+    e = {tag & 0xffffu, tag >> 16, p + 4, p + 8};
+    return e.bytes <= 4;
+  }
+  e.type = tag;
+  e.bytes = u32(p + 4, swap);
+  if (e.bytes > static_cast<std::uint64_t>(end - p - 8)) return false;
+  e.data = p + 8;
+  const std::uint64_t padded = (e.bytes + 7) / 8 * 8;
+  e.next = padded > static_cast<std::uint64_t>(end - p - 8) ? end : p + 8 + padded;
+  return true;
+}
+
+// The header of a miMATRIX whose contents are [p, end). libmatio reads the
+// array flags and dimensions at fixed offsets (it does not follow the tags),
+// and allocates from the dimensions before reading data, so the header must
+// have the layout it assumes, and the element count must fit in the bytes
+// that follow (fuzz/fuzz_mat: a 1 x 4e9 struct made it calloc 68 GB, a
+// 1 x 4e9 array malloc 4 GB). Each element of a numeric or char array takes
+// at least a byte; each field of each struct element, and each cell, is a
+// miMATRIX of at least 8 bytes.
+std::string checkV5ArrayHeader(const unsigned char* p, const unsigned char* end, bool swap, std::size_t at) {
+  if (p == end) return {};  // an empty miMATRIX: an empty array
+  const std::string where = "the array at byte " + std::to_string(at);
+  V5Element flags, dims;
+  if (end - p < 24 || u32(p, swap) != 6 || u32(p + 4, swap) != 8 || !readV5Element(p, end, swap, flags) ||
+      u32(p + 16, swap) != 5 || !readV5Element(p + 16, end, swap, dims) || dims.bytes % 4 != 0 || dims.bytes == 0)
+    return where + " has a malformed header (array flags and dimensions)";
+  const unsigned cls = u32(flags.data, swap) & 0xffu;
+  const long double bytes = static_cast<long double>(end - p);
+  long double elements = 1;
+  for (std::uint64_t i = 0; i + 4 <= dims.bytes; i += 4) elements *= u32(dims.data + i, swap);
+  const std::string too_many = where + " declares more elements than the file holds";
+  if (cls == 5) return {};  // sparse: its index arrays are checked as elements
+  if (cls != 1 && cls != 2 && cls != 3) return elements > bytes ? too_many : std::string();
+  long double fields = 1;
+  if (cls != 1) {  // name, (object: class name), field name length, field names
+    V5Element name, len, names;
+    if (!readV5Element(dims.next, end, swap, name)) return {};
+    const unsigned char* q = name.next;
+    if (cls == 3 && !readV5Element(q, end, swap, name)) return {};
+    if (cls == 3) q = name.next;
+    if (!readV5Element(q, end, swap, len) || len.bytes < 4 || !readV5Element(len.next, end, swap, names)) return {};
+    const std::uint32_t name_len = u32(len.data, swap);
+    fields = name_len ? static_cast<long double>(names.bytes / name_len) : 0;
+  }
+  return elements * fields > bytes / 8 ? too_many : std::string();
+}
+
 // v5: a sequence of tagged elements in [p, end); miMATRIX contents are walked too.
 std::string checkV5Elements(const unsigned char* p, const unsigned char* end, bool swap, int depth,
-                            std::size_t base, const unsigned char* origin) {
+                            std::size_t base, const unsigned char* origin, std::uint64_t limit, bool tail_ok = false);
+
+// An miCOMPRESSED element's zlib stream, inflated into `out` up to `limit`
+// bytes. False if the stream is damaged or inflates beyond the limit (a zip
+// bomb, or a header that libmatio would trust to allocate gigabytes).
+bool inflateBounded(const unsigned char* p, std::size_t n, std::uint64_t limit, std::vector<unsigned char>& out,
+                    std::string& why) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) {
+    why = "zlib failed to start";
+    return false;
+  }
+  z.next_in = const_cast<unsigned char*>(p);
+  z.avail_in = static_cast<uInt>(n);
+  out.clear();
+  int rc = Z_OK;
+  unsigned char chunk[16384];
+  while (rc == Z_OK) {
+    z.next_out = chunk;
+    z.avail_out = sizeof chunk;
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.insert(out.end(), chunk, chunk + (sizeof chunk - z.avail_out));
+    if (out.size() > limit) {
+      inflateEnd(&z);
+      why = "inflates to more than the memory limit";
+      return false;
+    }
+    if (rc == Z_BUF_ERROR && z.avail_in == 0) break;  // stream ends early: libmatio reads what is there
+  }
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
+    why = "damaged zlib stream";
+    return false;
+  }
+  return true;
+}
+
+std::string checkV5Elements(const unsigned char* p, const unsigned char* end, bool swap, int depth,
+                            std::size_t base, const unsigned char* origin, std::uint64_t limit, bool tail_ok) {
   if (depth > 16) return "elements nested too deeply";
   while (p < end) {
     const std::size_t at = base + static_cast<std::size_t>(p - origin);
     if (end - p < 8) {
-      if (depth == 0) return {};  // trailing padding at the end of the file
+      if (depth == 0 || tail_ok) return {};  // trailing padding at the end of the file or stream
       return "truncated element tag at byte " + std::to_string(at);
     }
     const std::uint32_t type = u32(p, swap);
@@ -133,16 +232,29 @@ std::string checkV5Elements(const unsigned char* p, const unsigned char* end, bo
       p += 8;
       continue;
     }
-    const std::uint64_t n = u32(p + 4, swap);
+    std::uint64_t n = u32(p + 4, swap);
+    // libmatio 1.5.23 writes a compressed char variable's size as if UTF-8
+    // text were 16-bit (up to 8 bytes too many) and reads it back: tolerated
+    // for the variable itself, not inside it.
+    if (tail_ok && n > static_cast<std::uint64_t>(end - p - 8) && n - static_cast<std::uint64_t>(end - p - 8) <= 8)
+      n = static_cast<std::uint64_t>(end - p - 8);
     if (type == 0 || type > 18) return "unknown element type " + std::to_string(type) + " at byte " + std::to_string(at);
     if (n > static_cast<std::uint64_t>(end - p - 8))
       return "element at byte " + std::to_string(at) + " declares " + std::to_string(n) + " bytes, only " +
              std::to_string(end - p - 8) + " follow";
     if (type == 14) {  // miMATRIX: array flags, dimensions, name, data... all elements
-      const std::string e = checkV5Elements(p + 8, p + 8 + n, swap, depth + 1, base, origin);
+      if (std::string e = checkV5ArrayHeader(p + 8, p + 8 + n, swap, at); !e.empty()) return e;
+      const std::string e = checkV5Elements(p + 8, p + 8 + n, swap, depth + 1, base, origin, limit);
       if (!e.empty()) return e;
     }
-    if (type == 15) {  // miCOMPRESSED: no padding; contents checked by the header pass
+    if (type == 15) {  // miCOMPRESSED: no padding; the inflated elements are checked like the file's
+      std::vector<unsigned char> inner;
+      std::string why;
+      if (!inflateBounded(p + 8, n, limit, inner, why))
+        return "compressed element at byte " + std::to_string(at) + ": " + why;
+      const std::string e = checkV5Elements(inner.data(), inner.data() + inner.size(), swap, depth + 1, 0,
+                                            inner.data(), limit, true);
+      if (!e.empty()) return "in the compressed element at byte " + std::to_string(at) + ": " + e;
       p += 8 + n;
       continue;
     }
@@ -187,17 +299,24 @@ std::string checkV4(const unsigned char* p, const unsigned char* end) {
   return {};
 }
 
-std::string checkMatStructure(const std::string& path) {
+// Which reader libmatio will use is decided by bytes 124..127 alone (Mat_Open:
+// version and byte-order mark), whatever the text header says: 0x0100 with "IM"
+// or "MI" is v5, 0x0200 is v7.3 (HDF5), anything else is tried as v4. The
+// check follows the same rule, so a file that starts like HDF5 but carries a
+// v5 mark is checked as v5 (fuzz/fuzz_mat: such a file made libmatio malloc
+// 7.5 GB).
+std::string checkMatStructure(const std::string& path, std::uint64_t limit) {
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string head(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(b.size(), 20)));
-  if (head.rfind("MATLAB 7.3 MAT-file", 0) == 0 || head.rfind("\x89HDF", 0) == 0) return {};
-  const bool v5 = b.size() >= 128 && (b[126] == 'I' && b[127] == 'M' || b[126] == 'M' && b[127] == 'I') &&
-                  head.rfind("MATLAB", 0) == 0;
-  if (v5) {
-    if (b.size() >= 520 && std::string(b.begin() + 512, b.begin() + 516) == "\x89HDF") return {};
-    return checkV5Elements(b.data() + 128, b.data() + b.size(), b[126] == 'M', 0, 0, b.data());
+  if (b.size() >= 128) {
+    const bool little = b[126] == 'I' && b[127] == 'M', big = b[126] == 'M' && b[127] == 'I';
+    if (little || big) {
+      const unsigned version = little ? (b[124] | b[125] << 8) : (b[124] << 8 | b[125]);
+      if (version == 0x0200) return {};  // v7.3: left to libmatio/libhdf5
+      if (version == 0x0100) return checkV5Elements(b.data() + 128, b.data() + b.size(), big, 0, 0, b.data(), limit);
+    }
   }
+  const std::string head(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(b.size(), 20)));
   if (head.rfind("MATLAB", 0) == 0) return "MATLAB header without a valid version and byte order";
   return checkV4(b.data(), b.data() + b.size());
 }
@@ -220,7 +339,7 @@ RigRecording readMatFile(const std::string& path, const ReadOptions& options) {
   if (size == 0) throw ParseError(path, 1, 1, "empty file");
   if (size > options.max_file_bytes)
     throw ParseError(path, 0, 0, "file of " + std::to_string(size) + " bytes exceeds the memory limit");
-  if (const std::string why = checkMatStructure(path); !why.empty())
+  if (const std::string why = checkMatStructure(path, options.max_file_bytes); !why.empty())
     throw ParseError(path, 0, 0, "not a readable MATLAB .mat file: " + why);
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) throw ParseError(path, 0, 0, "not a readable MATLAB .mat file");
