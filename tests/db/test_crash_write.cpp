@@ -2,7 +2,9 @@
 // itself as a writer that loops queue -> running -> saveFinishedSimulation,
 // is killed at random moments, and after each kill the project must pass
 // PRAGMA integrity_check and every simulation must be complete ("done" with
-// all its samples, checked value by value) or have no result rows at all.
+// all its samples, checked value by value) or have no result rows at all, and
+// every simulation done before a kill must still be done after it (no
+// committed run lost).
 // JW_CRASH_ROUNDS sets the number of kills (default 12; scripts/ci-faults.sh
 // runs 200), JW_CRASH_SEED the seed of the kill times.
 #include <QCoreApplication>
@@ -10,6 +12,8 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <QSet>
 
 #include <random>
 
@@ -62,6 +66,7 @@ class TestCrashWrite : public QObject {
     std::uniform_int_distribution<int> delay_ms(150, 600);
     int done_total = 0, unfinished_total = 0;
     qint64 checked_up_to = 0;  // samples of older simulations were compared in earlier rounds
+    QSet<qint64> committed;    // done after an earlier kill: must stay done
     for (int round = 0; round < rounds; ++round) {
       QProcess writer;
       writer.start(QCoreApplication::applicationFilePath(), {"--crash-writer", path});
@@ -87,8 +92,14 @@ class TestCrashWrite : public QObject {
                              "WHERE c.simulation_id = s.id))")
                          .arg(kSamples).arg(kSamples * 8).arg(kChannels)) && q.next());
       QCOMPARE(q.value(0).toInt(), 0);
-      QVERIFY(q.exec("SELECT count(*) FROM simulations WHERE status = 'done'") && q.next());
-      done = q.value(0).toInt();
+      QSet<qint64> now_done;
+      QVERIFY(q.exec("SELECT id FROM simulations WHERE status = 'done'"));
+      while (q.next()) now_done.insert(q.value(0).toLongLong());
+      for (qint64 id : committed)
+        QVERIFY2(now_done.contains(id), qPrintable(QString("simulation %1 was done before kill %2, lost after it")
+                                                        .arg(id).arg(round + 1)));
+      committed = now_done;
+      done = static_cast<int>(now_done.size());
       for (const auto& item : listItems(*p, ItemKind::Simulation)) {
         if (item.id <= checked_up_to) continue;  // compared sample by sample in an earlier round
         const auto info = loadSimulation(*p, item.id);
