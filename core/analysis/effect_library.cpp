@@ -48,10 +48,14 @@ std::vector<EffectVariant> effectLibrary(const json& s, double crank_hz, double 
       lib.push_back(v);
     }
   }
-  if (!prismaticJoint(s).empty()) {
+  // Like the masses, guide friction changes only forces when every joint is
+  // ideal and the crank speed prescribed: it acts on the kinematics only through a clearance.
+  if (!prismaticJoint(s).empty() && clearanceActive(s)) {
     EffectVariant v{"guide_friction", prismaticJoint(s), {}, {}, true};
     v.params.push_back({"coulomb_coefficient", "", 0.0, 0.5, 0.0, 0.05});
     v.params.push_back({"viscous_Nspm", "N s/m", 0.0, 100.0, 0.0, 5.0});
+    // with clearance the response moves with the impacts, not smoothly: start points for the screening
+    if (clearanceActive(s)) v.starts = {{0.07, 0.0}, {0.16, 0.0}, {0.27, 0.0}, {0.38, 0.0}, {0.0, 15.0}, {0.0, 45.0}};
     lib.push_back(v);
   }
   if (s.contains("sensor")) {
@@ -85,6 +89,7 @@ std::vector<EffectVariant> effectLibrary(const json& s, double crank_hz, double 
       const double m = s["bodies"][b].value("mass_kg", 1.0);
       EffectVariant v{"mass_error", b, {}, {}, true};
       v.params.push_back({"delta_mass_kg", "kg", -0.5 * m, 1.0 * m, 0.0, 0.05 * m});
+      v.starts = {{-0.3 * m}, {-0.12 * m}, {0.07 * m}, {0.18 * m}, {0.4 * m}, {0.75 * m}};
       lib.push_back(v);
     }
   }

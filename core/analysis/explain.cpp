@@ -260,6 +260,8 @@ std::vector<MeasuredTrial> trialsFromRecording(const io::RigRecording& rec, cons
     m.accel_mps2 = a->values;
     m.angle_source = tr.angle_source;
     m.angle_measured = tr.angle_source.rfind("nominal", 0) != 0;
+    // a tach pulse gives the speed, not where on the crank the pulse sits
+    m.phase_known = m.angle_measured && tr.angle_source.rfind("tach", 0) != 0;
     out.push_back(std::move(m));
   }
   return out;
@@ -274,13 +276,17 @@ class Analysis {
 
   json base_;
   ExplainOptions opt_;
-  bool pseudo_ = false;
+  bool pseudo_ = false;     // some trial's angle is the nominal speed times time
+  bool phaseFree_ = false;  // some trial's angle is known up to a constant (nominal speed, or a tach pulse at an unknown crank angle)
   double omega_ = 0, fcrank_ = 0, fs_ = 0;
   int N_ = 0;
   std::vector<Trial> trials_;
   std::vector<cd> M_;                     // measured grand mean harmonics
   std::vector<double> Mgrid_;             // grand mean on the grid
   std::vector<double> noiseVar_, modelVar_, w2_;  // per harmonic (per element) variances, weights^2
+  // variance of a one-revolution prediction from cycle-to-cycle variation of
+  // the simulated response (impacts in a clearance joint are not periodic)
+  std::vector<double> predVar_;
   std::atomic<int> sims_{0};
   std::vector<std::string> notes_;
 
@@ -355,7 +361,7 @@ class Analysis {
   // Whitened residual elements of the grand mean against harmonics S.
   std::vector<double> whitened(const std::vector<cd>& S, double* shiftOut = nullptr) const {
     double d = 0;
-    if (pseudo_) d = bestShift(M_, S, w2_);
+    if (phaseFree_) d = bestShift(M_, S, w2_);
     if (shiftOut) *shiftOut = d;
     std::vector<double> r;
     r.reserve(N_);
@@ -601,6 +607,22 @@ FitResult screen(Fitter& f, const Spec& sp, std::vector<double> z0, const std::v
   for (int j = 0; j < q; ++j) d(j) = fr.z[newFrom + j] - z0[newFrom + j];
   fr.screen_chi2 = (r + J * d).squaredNorm();
   fr.ok = true;
+  if (!nv->starts.empty()) {
+    // A response that is not smooth in the parameter (impacts in a clearance
+    // joint move with it) defeats the linearisation: evaluate the step and a
+    // few start points spread over the bounds, keep the best evaluated one.
+    std::vector<std::vector<double>> cand{fr.z};
+    for (const auto& st : nv->starts) {
+      auto z = z0;
+      for (std::size_t j = 0; j < st.size(); ++j) z[newFrom + j] = toZ(nv->params[j], st[j]);
+      cand.push_back(z);
+    }
+    auto ce = f.evaluate(sp, cand);
+    double bestChi2 = 1e300;
+    for (std::size_t i = 0; i < ce.size(); ++i)
+      if (ce[i]->ok && ce[i]->chi2 < bestChi2) bestChi2 = ce[i]->chi2, fr.z = cand[i];
+    if (bestChi2 < 1e300) fr.screen_chi2 = bestChi2;
+  }
   return fr;
 }
 
@@ -675,6 +697,8 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   A.fcrank_ = A.omega_ / kTwoPi;
   for (const auto& t : inTrials)
     if (!t.angle_measured) A.pseudo_ = true;
+  for (const auto& t : inTrials)
+    if (!t.angle_measured || !t.phase_known) A.phaseFree_ = true;
 
   // ---- angle from the nominal speed: the actual mean crank period from the data.
   // A drive never runs exactly at its nominal speed (and a speed ripple changes
@@ -739,18 +763,49 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   const int N = A.N_, K = N / 2 + 1;
   A.log("explain: " + std::to_string(A.trials_.size()) + " trials, " + fmtNum(A.fs_, 5) + " Hz, crank " +
         fmtNum(A.fcrank_, 4) + " Hz, " + std::to_string(N) + " points per revolution" +
-        (A.pseudo_ ? ", crank angle from the nominal speed (phase by correlation)" : ""));
+        (A.pseudo_ ? ", crank angle from the nominal speed (phase by correlation)"
+                   : A.phaseFree_ ? ", crank angle up to a constant (phase by correlation)" : ""));
+  if (A.phaseFree_ && !A.pseudo_)
+    rep.notes.push_back("crank angle from a once-per-revolution pulse: its crank position is not known, the phase comes from the "
+                        "correlation with the simulation (effect phases relative to it)");
 
   // ---- nominal simulation
   A.w2_.assign(K, 1.0);
   Sim nominal = A.batch({base})[0];
   if (!nominal.ok) throw std::runtime_error("explain: the nominal simulation failed: " + nominal.error);
+  const int nb = harmonicBand(K - 1) + 1;
+  std::vector<double> bandCount(nb, 0.0);
+  for (int k = 0; k < K; ++k) bandCount[harmonicBand(k)] += 1;
+  // The simulated response's own cycle-to-cycle variation: with a clearance
+  // joint the impacts differ from revolution to revolution, and one simulated
+  // revolution is one draw of them. Its variance per band weights the fit
+  // (zero for a periodic response, e.g. ideal joints).
+  A.predVar_.assign(K, 0.0);
+  {
+    constexpr int kVarCycles = 4;
+    Sim multi = A.batch({base}, kVarCycles)[0];
+    if (multi.ok) {
+      const auto cs = signal::resampleOnCrankAngle(multi.th, multi.s, N);
+      const int C = static_cast<int>(cs.cycles.size());
+      if (C >= 2) {
+        std::vector<std::vector<cd>> Cc;
+        for (const auto& c : cs.cycles) Cc.push_back(rfft(c));
+        std::vector<double> bv(nb, 0.0);
+        for (int k = 0; k < K; ++k) {
+          cd m = 0;
+          for (auto& c : Cc) m += c[k] / double(C);
+          for (auto& c : Cc) bv[harmonicBand(k)] += std::norm(c[k] - m) / (C - 1);
+        }
+        for (int k = 0; k < K; ++k) A.predVar_[k] = bv[harmonicBand(k)] / std::max(1.0, bandCount[harmonicBand(k)]);
+      }
+    }
+  }
 
   auto cycleMean = [&](const Trial& tr) {
     auto cs = signal::resampleOnCrankAngle(tr.th, tr.a, N);
     return signal::averageCycles(cs);
   };
-  if (A.pseudo_) {
+  if (A.phaseFree_) {
     // each trial's phase from the correlation of its cycle average with the simulation
     for (auto& tr : A.trials_) {
       std::vector<double> g(N);
@@ -781,15 +836,43 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   for (const auto& g : Tg)
     for (int k = 0; k < N; ++k) A.Mgrid_[k] += g[k] / nT;
   A.M_ = rfft(A.Mgrid_);
-  const int nb = harmonicBand(K - 1) + 1;
-  std::vector<double> bandNoise(nb, 0.0), bandCount(nb, 0.0);
+  std::vector<double> bandNoise(nb, 0.0);
   double noiseUnits = nT;
   if (nT >= 2) {
-    for (int k = 0; k < K; ++k) {
+    for (int k = 0; k < K; ++k)
       for (int i = 0; i < nT; ++i) bandNoise[harmonicBand(k)] += std::norm(T[i][k] - A.M_[k]) / (nT - 1);
-      bandCount[harmonicBand(k)] += 1;
+    // The cycle-to-cycle spread within the trials, scaled to the grand mean,
+    // when larger: trials that repeat one another (the same drive, the same
+    // start) can hide a cycle-to-cycle variation that the average still carries.
+    std::vector<double> bandCyc(nb, 0.0);
+    double dofCyc = 0, cycTot = 0;
+    for (const auto& tr : A.trials_) {
+      auto cs = signal::resampleOnCrankAngle(tr.th, tr.a, N);
+      const int C = static_cast<int>(cs.cycles.size());
+      if (C < 2) continue;
+      std::vector<std::vector<cd>> Cc;
+      for (const auto& c : cs.cycles) Cc.push_back(rfft(c));
+      for (int k = 0; k < K; ++k) {
+        cd m = 0;
+        for (auto& c : Cc) m += c[k] / double(C);
+        for (auto& c : Cc) bandCyc[harmonicBand(k)] += std::norm(c[k] - m);
+      }
+      dofCyc += C - 1;
+      cycTot += C;
     }
-    rep.notes.push_back("noise floor from the trial-to-trial spread of " + std::to_string(nT) + " trial averages");
+    if (dofCyc > 0)
+      for (int b = 0; b < nb; ++b) {
+        // The part of the cycle-to-cycle variation that the trial averages do
+        // not show (trials that repeat one another) is variation of the
+        // mechanism itself, which one simulated revolution carries as well.
+        const double perCycle = bandCyc[b] / dofCyc, perCycleFromTrials = bandNoise[b] * cycTot / nT;
+        const double excess = std::max(0.0, perCycle - perCycleFromTrials);
+        for (int k = 0; k < K; ++k)
+          if (harmonicBand(k) == b) A.predVar_[k] = std::max(A.predVar_[k], excess / std::max(1.0, bandCount[b]));
+        bandNoise[b] = std::max(bandNoise[b], perCycle * nT / cycTot);
+      }
+    rep.notes.push_back("noise floor from the trial-to-trial spread of " + std::to_string(nT) +
+                        " trial averages (or the cycle-to-cycle spread, when larger)");
   } else {
     auto cs = signal::resampleOnCrankAngle(A.trials_[0].th, A.trials_[0].a, N);
     const int C = static_cast<int>(cs.cycles.size());
@@ -801,7 +884,6 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       cd m = 0;
       for (auto& c : Cc) m += c[k] / double(C);
       for (auto& c : Cc) bandNoise[harmonicBand(k)] += std::norm(c[k] - m) / (C - 1);
-      bandCount[harmonicBand(k)] += 1;
     }
     rep.notes.push_back("one trial: noise floor from the cycle-to-cycle spread (trial-to-trial variation unknown)");
   }
@@ -818,7 +900,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   for (std::size_t j = 0; j < psims.size(); ++j) {
     if (!psims[j].ok) continue;
     double d = 0;
-    if (A.pseudo_) {
+    if (A.phaseFree_) {
       std::vector<double> w(K, 1.0);
       d = A.bestShift(nominal.S, psims[j].S, w);
     }
@@ -832,14 +914,19 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   }
   A.modelVar_.assign(K, 0.0);
   A.w2_.assign(K, 0.0);
-  double cycNoise2 = 0, model2 = 0;
+  double cycNoise2 = 0, model2 = 0, pred2 = 0;
   for (int k = 0; k < K; ++k) {
     A.modelVar_[k] = bandModel[harmonicBand(k)] / std::max(1.0, bandCount[harmonicBand(k)]);
-    const double var = A.noiseVar_[k] + A.modelVar_[k];
+    const double var = A.noiseVar_[k] + A.predVar_[k] + A.modelVar_[k];
     A.w2_[k] = var > 0 ? 1.0 / var : 0.0;
     cycNoise2 += A.elemFactor(k) * A.noiseVar_[k];
     model2 += A.elemFactor(k) * A.modelVar_[k];
+    pred2 += A.elemFactor(k) * A.predVar_[k];
   }
+  rep.cycle_variability_mps2 = std::sqrt(pred2);
+  A.log("explain: cycle-averaged noise " + fmtNum(std::sqrt(cycNoise2)) + ", simulated cycle-to-cycle variation " +
+        fmtNum(std::sqrt(pred2)) + ", model-form floor " + fmtNum(std::sqrt(model2)) + " m/s^2 RMS (" +
+        std::to_string(A.sims_) + " runs)");
   rep.cycle_noise_floor_mps2 = std::sqrt(cycNoise2);
   rep.model_form_floor_mps2 = std::sqrt(model2);
   rep.dof = N;
@@ -1449,6 +1536,7 @@ json ExplainReport::toJson() const {
   j["rms_after_over_noise_floor"] = noise_floor_mps2 > 0 ? rms_after_mps2 / noise_floor_mps2 : 0.0;
   j["cycle_averaged"] = {{"rms_before_mps2", cycle_rms_before_mps2}, {"rms_after_mps2", cycle_rms_after_mps2},
                          {"noise_floor_mps2", cycle_noise_floor_mps2}, {"model_form_floor_mps2", model_form_floor_mps2},
+                         {"simulated_cycle_variation_mps2", cycle_variability_mps2},
                          {"chi2_before", chi2_before}, {"chi2_after", chi2_after}, {"elements", dof}};
   j["model_form_floor_mps2"] = model_form_floor_mps2;
   j["effects"] = json::array();

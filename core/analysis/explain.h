@@ -37,6 +37,7 @@ struct MeasuredTrial {
   std::string name;
   std::vector<double> time_s, angle_rad, accel_mps2;  // angle unwrapped
   bool angle_measured = true;  // false: nominal speed, phase unknown
+  bool phase_known = true;     // false: angle known up to a constant (tach pulse at an unknown crank position)
   std::string angle_source;
 };
 
@@ -83,6 +84,8 @@ struct CandidateScore {
 struct ExplainReport {
   double rms_before_mps2 = 0, rms_after_mps2 = 0, noise_floor_mps2 = 0;
   double cycle_rms_before_mps2 = 0, cycle_rms_after_mps2 = 0, cycle_noise_floor_mps2 = 0, model_form_floor_mps2 = 0;
+  // RMS difference between one simulated revolution and the next (clearance impacts), cycle-averaged metric
+  double cycle_variability_mps2 = 0;
   double chi2_before = 0, chi2_after = 0;
   int dof = 0;
   std::vector<FittedEffect> effects;

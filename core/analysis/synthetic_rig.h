@@ -25,6 +25,11 @@ struct SyntheticRigOptions {
   // An extra signal component added to the accelerometer (trial index, time from the start of the file).
   std::function<double(int trial, double t)> extra;
   std::string label = "synthetic";
+  // Departures from the tidy layout, as other rigs write files:
+  double sample_rate_hz = 0.0;     // > 0: the engine's output rate for the trials (default: the study's)
+  double start_angle_deg = 0.0;    // the file starts at the first sample at or after this crank angle (of the first recorded revolution)
+  double time_offset_s = 0.0;      // added to the time column (the acquisition clock did not start at 0)
+  bool pulse_column = false;       // without an angle column: a once-per-revolution tach pulse (5 V for 10 deg after crank angle 0)
 };
 
 struct SyntheticTrialFile {

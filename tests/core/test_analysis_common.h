@@ -27,18 +27,11 @@ struct CaseResult {
   nlohmann::json json;
 };
 
-inline CaseResult runCase(const std::string& label, int scheme, const nlohmann::json& effects, bool angleColumn = true,
-                          std::function<double(int, double)> extra = {}, double noise = 0.05, unsigned seed = 11) {
+// The synthetic rig with options o (scheme, effects, trials, ...), explained.
+inline CaseResult runRig(const std::string& label, const jw::analysis::SyntheticRigOptions& o) {
   const auto doc = referenceStudy();
-  jw::analysis::SyntheticRigOptions o;
-  o.scheme = scheme;
-  o.effects = effects;
-  o.trials = 3;
-  o.cycles = 4;
-  o.noise_mps2 = noise;
-  o.seed = seed;
-  o.angle_column = angleColumn;
-  o.extra = std::move(extra);
+  const int scheme = o.scheme;
+  const nlohmann::json& effects = o.effects;
   const auto files = jw::analysis::makeSyntheticRig(doc, o);
   QTemporaryDir dir;
   std::vector<jw::analysis::MeasuredTrial> trials;
@@ -56,6 +49,20 @@ inline CaseResult runCase(const std::string& label, int scheme, const nlohmann::
   for (const auto& u : rep.unexplained) std::cout << "  unexplained: " << u.description << "\n";
   std::cout << "  rms_after / noise floor = " << rep.rms_after_mps2 / rep.noise_floor_mps2 << "\n" << std::flush;
   return r;
+}
+
+inline CaseResult runCase(const std::string& label, int scheme, const nlohmann::json& effects, bool angleColumn = true,
+                          std::function<double(int, double)> extra = {}, double noise = 0.05, unsigned seed = 11) {
+  jw::analysis::SyntheticRigOptions o;
+  o.scheme = scheme;
+  o.effects = effects;
+  o.trials = 3;
+  o.cycles = 4;
+  o.noise_mps2 = noise;
+  o.seed = seed;
+  o.angle_column = angleColumn;
+  o.extra = std::move(extra);
+  return runRig(label, o);
 }
 
 inline const jw::analysis::FittedEffect* findEffect(const jw::analysis::ExplainReport& r, const std::string& id) {
