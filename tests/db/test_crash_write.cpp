@@ -67,6 +67,7 @@ class TestCrashWrite : public QObject {
     int done_total = 0, unfinished_total = 0;
     qint64 checked_up_to = 0;  // samples of older simulations were compared in earlier rounds
     QSet<qint64> committed;    // done after an earlier kill: must stay done
+    QSet<qint64> ever_done;
     for (int round = 0; round < rounds; ++round) {
       QProcess writer;
       writer.start(QCoreApplication::applicationFilePath(), {"--crash-writer", path});
@@ -98,8 +99,8 @@ class TestCrashWrite : public QObject {
       for (qint64 id : committed)
         QVERIFY2(now_done.contains(id), qPrintable(QString("simulation %1 was done before kill %2, lost after it")
                                                         .arg(id).arg(round + 1)));
-      committed = now_done;
-      done = static_cast<int>(now_done.size());
+      for (qint64 id : now_done) ever_done.insert(id);
+      done = static_cast<int>(ever_done.size());
       for (const auto& item : listItems(*p, ItemKind::Simulation)) {
         if (item.id <= checked_up_to) continue;  // compared sample by sample in an earlier round
         const auto info = loadSimulation(*p, item.id);
@@ -125,9 +126,17 @@ class TestCrashWrite : public QObject {
       unfinished = q.value(0).toInt();
       done_total = done;
       if (!listItems(*p, ItemKind::Simulation).empty()) checked_up_to = listItems(*p, ItemKind::Simulation).back().id;
-      unfinished_total = unfinished;
+      unfinished_total += unfinished;
+      // Keep the file small (integrity_check reads all of it each round): all
+      // but the three newest done simulations go; those must survive the next kill.
+      QVERIFY(q.exec("DELETE FROM simulations WHERE id NOT IN "
+                     "(SELECT id FROM simulations WHERE status = 'done' ORDER BY id DESC LIMIT 3)"));
+      committed.clear();
+      QVERIFY(q.exec("SELECT id FROM simulations"));
+      while (q.next()) committed.insert(q.value(0).toLongLong());
     }
-    qInfo("after %d kills: %d simulations done and whole, %d unfinished (queued/running, no result rows); "
+    qInfo("after %d kills: %d simulations done and whole, %d left unfinished by a kill (queued/running, no result "
+          "rows); "
           "0 corrupt files, 0 lost or partial runs",
           rounds, done_total, unfinished_total);
     QVERIFY(done_total > 0);
