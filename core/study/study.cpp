@@ -220,6 +220,8 @@ json parseStudyJson(const std::string& text, const std::string& sourceName) {
     }
     throw StudyError(sourceName + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON (" +
                      e.what() + ")");
+  } catch (const json::exception& e) {  // e.g. out_of_range 406, a number beyond double (fuzz_study_json)
+    throw StudyError(sourceName + ": not valid JSON (" + e.what() + ")");
   }
 }
 
