@@ -15,9 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "db/project_items.h"
+#include "db/study_store.h"
 #include "ui/gl_format.h"
 #include "ui/main_window.h"
 #include "ui/project_session.h"
+#include "ui/project_tree_model.h"
 #include "ui/study_form.h"
 
 class TestStudyForm : public QObject {
@@ -27,6 +29,7 @@ class TestStudyForm : public QObject {
   void editUndoRedo();
   void invalidValueIsRefusedAtTheNamedField();
   void storeAsNewStudy();
+  void duplicateSchemeThenAddTheCoatingGivesScheme3();
 
  private:
   QTemporaryDir dir_;
@@ -116,6 +119,76 @@ void TestStudyForm::storeAsNewStudy() {
   QCOMPARE(at(stored, "/bodies/slider/mass_kg"), 2.1);
   QCOMPARE(w_->projectTree()->model()->rowCount(w_->projectTree()->model()->index(0, 0)), 2);
   QVERIFY(w_->grab().save("screenshots/study_form.png"));
+}
+
+namespace {
+// The first difference between two JSON documents ("" if none); numbers equal to 1e-12 relative
+// (the form converts shown units back, 0.1 mm -> 1e-4 m, which need not be bit-identical).
+std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b, const std::string& at = "") {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)) ? "" : at + ": " + a.dump() + " vs " + b.dump();
+  }
+  if (a.type() != b.type()) return at + ": " + a.dump() + " vs " + b.dump();
+  if (a.is_object()) {
+    for (const auto& [k, v] : a.items()) {
+      if (!b.contains(k)) return at + "/" + k + ": missing on the right";
+      if (auto d = firstDifference(v, b.at(k), at + "/" + k); !d.empty()) return d;
+    }
+    for (const auto& [k, v] : b.items())
+      if (!a.contains(k)) return at + "/" + k + ": missing on the left";
+    return "";
+  }
+  if (a.is_array()) {
+    if (a.size() != b.size()) return at + ": sizes differ";
+    for (size_t i = 0; i < a.size(); ++i)
+      if (auto d = firstDifference(a[i], b[i], at + "/" + std::to_string(i)); !d.empty()) return d;
+    return "";
+  }
+  return a == b ? "" : at + ": " + a.dump() + " vs " + b.dump();
+}
+}  // namespace
+
+// Issue 6: "Scheme 2 -> Scheme 3 is 'copy, add a coating'". Scheme 2 duplicated as a study of its
+// own, then the coating and its contact settings entered in the form and stored: the stored study is
+// the reference study's Scheme 3 (resolved from resources/studies/rssp-reference.json by the db layer).
+void TestStudyForm::duplicateSchemeThenAddTheCoatingGivesScheme3() {
+  jw::db::Project& p = w_->session()->project();
+  const qint64 reference = jw::db::listItems(p, jw::db::ItemKind::Study).front().id;
+  const std::string referenceJson = jw::db::loadStudyJson(p, reference).toStdString();
+  const size_t before = jw::db::listItems(p, jw::db::ItemKind::Study).size();
+
+  const qint64 copy = w_->duplicateSchemeAsStudy(reference, "2");
+  QVERIFY(copy > 0);
+  QCOMPARE(jw::db::listItems(p, jw::db::ItemKind::Study).size(), before + 1);
+  QVERIFY(jw::db::listSchemes(p, copy).empty());  // a study of its own, no schemes
+  const auto scheme2 = nlohmann::json::parse(jw::db::schemeStudyJson(referenceJson, "2"));
+  const auto stored = nlohmann::json::parse(jw::db::loadStudyJson(p, copy).toStdString());
+  QVERIFY2(firstDifference(stored, scheme2).empty(), firstDifference(stored, scheme2).c_str());
+  // It is open in the form, selected in the tree.
+  QCOMPARE(form()->studyId(), copy);
+  QCOMPARE(w_->projectTree()->currentIndex().data(jw::ui::ProjectTreeModel::IdRole).toLongLong(), copy);
+  QVERIFY(form()->lineEdit("/joints/C/coating/thickness_m")->text().isEmpty() ||
+          !form()->lineEdit("/joints/C/coating/thickness_m")->isEnabled());  // no coating yet
+
+  // Add the coating as a user would, field by field (each checked by the study reader).
+  QVERIFY(form()->editField("/joints/C/coating/material", "ptfe"));
+  QCOMPARE(form()->lineEdit("/joints/C/coating/thickness_m")->text(), QStringLiteral("0.1"));  // mm
+  QVERIFY(form()->editField("/joints/C/contact/elastic_model", "coating_published"));
+  QVERIFY(form()->editField("/joints/C/contact/restitution", "0.7"));
+  QVERIFY(form()->editField("/joints/C/friction/coefficient", "0.08"));
+  QVERIFY(form()->editField("/joints/C/wear/coefficient_m2_per_N", "4e-16"));
+  emit form()->storeRequested("Scheme 2 + PTFE coating", form()->studyJson());
+
+  const auto studies = jw::db::listItems(p, jw::db::ItemKind::Study);
+  QCOMPARE(studies.back().name, QStringLiteral("Scheme 2 + PTFE coating"));
+  const auto variant = nlohmann::json::parse(jw::db::loadStudyJson(p, studies.back().id).toStdString());
+  const auto scheme3 = nlohmann::json::parse(jw::db::schemeStudyJson(referenceJson, "3"));
+  QVERIFY2(firstDifference(variant, scheme3).empty(), firstDifference(variant, scheme3).c_str());
+  // And not merely scheme 2 unchanged: the coating is there.
+  QCOMPARE(variant.at(nlohmann::json::json_pointer("/joints/C/coating/material")).get<std::string>(), std::string("ptfe"));
+  QTest::qWait(100);
+  QVERIFY(w_->grab().save("screenshots/study_form_scheme3_variant.png"));
 }
 
 int main(int argc, char** argv) {
