@@ -117,12 +117,9 @@ std::vector<analysis::MeasuredTrial> experimentTrials(Project& project, qint64 e
 
 LoopClosureInput loopClosureInput(Project& project, qint64 comparison_id, qint64 simulation_id, const std::string& channel) {
   const ComparisonInfo c = loadComparison(project, comparison_id);
-  LoopClosureInput in;
   if (c.experiment_id <= 0)
     throw DbError("comparison " + std::to_string(comparison_id) + " has no experiment: nothing measured to explain");
   const ExperimentInfo e = loadExperiment(project, c.experiment_id);
-  in.experiment_id = e.id;
-  in.experiment_name = e.name;
   if (simulation_id == 0) {
     for (qint64 s : c.simulation_ids) {
       const SimulationInfo si = loadSimulation(project, s);
@@ -134,7 +131,18 @@ LoopClosureInput loopClosureInput(Project& project, qint64 comparison_id, qint64
   }
   if (simulation_id == 0)
     throw DbError("comparison " + std::to_string(comparison_id) + " has no simulation: no study to explain against");
+  return loopClosureInputFor(project, c.experiment_id, simulation_id, channel);
+}
+
+LoopClosureInput loopClosureInputFor(Project& project, qint64 experiment_id, qint64 simulation_id,
+                                     const std::string& channel) {
+  LoopClosureInput in;
+  const ExperimentInfo e = loadExperiment(project, experiment_id);
+  in.experiment_id = e.id;
+  in.experiment_name = e.name;
   const SimulationInfo s = loadSimulation(project, simulation_id);
+  if (s.status != QLatin1String("done"))
+    throw DbError("simulation " + std::to_string(simulation_id) + " is " + s.status.toStdString() + ", not done");
   in.simulation_id = s.id;
   in.simulation_name = s.name;
   in.scheme_key = s.scheme_key;
@@ -161,7 +169,7 @@ LoopClosureInput loopClosureInput(Project& project, qint64 comparison_id, qint64
     in.study_json = doc.dump();
     in.scheme = key;
   }
-  in.trials = experimentTrials(project, c.experiment_id, channel);
+  in.trials = experimentTrials(project, experiment_id, channel);
   return in;
 }
 

@@ -44,6 +44,9 @@ struct LoopClosureInput {
 // (else its last non-reference one). Throws DbError naming what is missing.
 LoopClosureInput loopClosureInput(Project& project, qint64 comparison_id, qint64 simulation_id = 0,
                                   const std::string& channel = "accel_x_mps2");
+// The same for an experiment and a simulation (a comparison not stored yet).
+LoopClosureInput loopClosureInputFor(Project& project, qint64 experiment_id, qint64 simulation_id,
+                                     const std::string& channel = "accel_x_mps2");
 std::vector<analysis::MeasuredTrial> experimentTrials(Project& project, qint64 experiment_id,
                                                       const std::string& channel = "accel_x_mps2");
 

@@ -1,5 +1,7 @@
 #include "ui/comparison_view.h"
 
+#include "ui/analysis_panel.h"
+
 #include <QApplication>
 #include <QClipboard>
 #include <QFileDialog>
@@ -57,6 +59,9 @@ ComparisonView::ComparisonView(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(vel_, tr("Velocity"));
   tabs_->addTab(resid_, tr("Residual"));
   tabs_->addTab(statsPage, tr("Statistics (Table 7)"));
+  analysis_ = new AnalysisPanel;
+  analysis_->setObjectName(QStringLiteral("analysisPanel"));
+  tabs_->addTab(analysis_, tr("Loop closure"));
 
   auto* bar = new QToolBar;
   bar->setObjectName(QStringLiteral("comparisonToolBar"));
@@ -176,6 +181,7 @@ void ComparisonView::setData(const ComparisonData& data, const QString& title) {
   for (bool& d : dirty_) d = true;
   applyPending(tabs_->currentIndex());
   fillTable();
+  analysis_->setData(data);
   notes_->setPlainText(data.notes.join('\n'));
   setAngleRange(lo, hi);
 }

@@ -19,6 +19,7 @@ class QPlainTextEdit;
 namespace jw::ui {
 
 class AccelerationChart;
+class AnalysisPanel;
 
 class ComparisonView : public QWidget {
   Q_OBJECT
@@ -38,7 +39,7 @@ class ComparisonView : public QWidget {
   int livePointCount(qint64 simulationId) const;     // points drawn now
   size_t liveSamplesReceived(qint64 simulationId) const;  // samples streamed so far
 
-  enum Tab { AccelerationTab, DisplacementTab, VelocityTab, ResidualTab, StatisticsTab };
+  enum Tab { AccelerationTab, DisplacementTab, VelocityTab, ResidualTab, StatisticsTab, LoopClosureTab };
   QTabWidget* tabs() const { return tabs_; }
   AccelerationChart* accelerationChart() const { return accel_; }
   AccelerationChart* displacementChart() const { return disp_; }
@@ -46,6 +47,7 @@ class ComparisonView : public QWidget {
   AccelerationChart* residualChart() const { return resid_; }
   AccelerationChart* currentChart() const;
   QTableWidget* statisticsTable() const { return table_; }
+  AnalysisPanel* analysisPanel() const { return analysis_; }  // the "Loop closure" tab
 
   void zoomToDeadCentreRange();  // 120-240 degrees on every chart
   void resetZoom();
@@ -79,6 +81,7 @@ class ComparisonView : public QWidget {
   AccelerationChart* resid_ = nullptr;
   QTableWidget* table_ = nullptr;
   QPlainTextEdit* notes_ = nullptr;
+  AnalysisPanel* analysis_ = nullptr;
   bool syncing_ = false;
   // Curves of hidden tabs wait until their tab is shown (drawing costs GUI time).
   std::vector<std::pair<QString, AccelerationCurve>> pending_[4];

@@ -44,6 +44,7 @@
 #include "db/sweep_store.h"
 #include "jw/version.h"
 #include "ui/acceleration_chart.h"
+#include "ui/analysis_panel.h"
 #include "ui/comparison_view.h"
 #include "ui/import_dialog.h"
 #include "ui/run_panel.h"
@@ -444,6 +445,7 @@ void MainWindow::refreshComparison() {
     } catch (const std::exception&) {
     }
     comparison_->setData(data, tr("%1, %2 r/min").arg(studyName).arg(data.crankSpeed_rpm, 0, 'g', 4));
+    comparison_->analysisPanel()->setComparison(session_->path(), currentComparisonId_);
     for (const QString& n : data.notes) log_->append(n);
     showWearMap(data);
     ++comparisonsShown_;
