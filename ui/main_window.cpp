@@ -62,6 +62,16 @@
 namespace jw::ui {
 
 namespace {
+// With JW_TRACE_SLOW_EVENTS set, names a GUI-thread step over 15 ms (to find event-loop stalls).
+struct GuiStepTimer {
+  const char* what;
+  QElapsedTimer t;
+  explicit GuiStepTimer(const char* w) : what(w) { t.start(); }
+  ~GuiStepTimer() {
+    static const bool on = qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS");
+    if (on && t.elapsed() > 15) qInfo("gui step %s: %lld ms", what, static_cast<long long>(t.elapsed()));
+  }
+};
 const QString kProjectFilter = QObject::tr("JointWear projects (*.jwdb);;All files (*)");
 }
 
@@ -348,6 +358,7 @@ void MainWindow::showProject() {
 }
 
 void MainWindow::refreshTree() {
+  GuiStepTimer cost("refreshTree");
   if (!session_) return;
   ProjectOutline outline;
   try {
@@ -444,6 +455,7 @@ void MainWindow::refreshComparison() {
       if (!studies.empty()) studyName = studies.front().name;
     } catch (const std::exception&) {
     }
+    GuiStepTimer cost("comparison shown");
     comparison_->setData(data, tr("%1, %2 r/min").arg(studyName).arg(data.crankSpeed_rpm, 0, 'g', 4));
     comparison_->analysisPanel()->setComparison(session_->path(), currentComparisonId_);
     for (const QString& n : data.notes) log_->append(n);
@@ -580,6 +592,7 @@ std::vector<int> MainWindow::runAllSchemes(qint64 studyId, int cycles) {
 }
 
 void MainWindow::pollLive() {
+  GuiStepTimer cost("pollLive");
   for (int r = 0; r < queue_->count(); ++r) {
     const RunJob& j = queue_->job(r);
     if (j.state != RunState::Running) continue;
@@ -591,6 +604,7 @@ void MainWindow::pollLive() {
 }
 
 void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
+  GuiStepTimer cost("onRunFinished");
   const RunJob& j = queue_->job(row);
   // The last samples, then the stored run replaces the live curve.
   comparison_->removeLive(simulationId);

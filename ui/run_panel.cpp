@@ -92,8 +92,15 @@ void RunPanel::updateRow(int row) {
   const RunJob& j = queue_->job(row);
   table_->item(row, NameColumn)->setText(QStringLiteral("#%1  %2").arg(j.simulationId).arg(j.name));
   table_->item(row, StateColumn)->setText(toString(j.state));
-  if (auto* bar = qobject_cast<QProgressBar*>(table_->cellWidget(row, ProgressColumn)))
+  if (auto* bar = qobject_cast<QProgressBar*>(table_->cellWidget(row, ProgressColumn))) {
+    // QProgressBar::setValue repaints at once (repaint(), not update()); in a window holding
+    // the VTK QOpenGLWidget every such repaint composes the whole window (40-60 ms each under
+    // software GL), so four bars stalled the event loop 150-260 ms per poll. With updates off
+    // the value is set silently and re-enabling schedules one ordinary, coalesced update.
+    bar->setUpdatesEnabled(false);
     bar->setValue(static_cast<int>(j.fraction * 1000.0));
+    bar->setUpdatesEnabled(true);
+  }
   QString left;
   if (j.state == RunState::Running) left = j.remaining_s >= 0 ? tr("%1 s").arg(j.remaining_s, 0, 'f', 1) : tr("…");
   else if (j.state == RunState::Done) left = tr("%1 s total").arg(j.elapsed_s, 0, 'f', 1);

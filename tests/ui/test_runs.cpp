@@ -177,10 +177,12 @@ void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
   const double worst = meter.worst_ms();
   qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms over %.1f s", maxRunning, worst,
         t.elapsed() / 1000.0);
-  // Known, open (issue 6): each repaint of the window costs 30-60 ms because the
-  // VTK QOpenGLWidget makes Qt compose the whole window through software GL;
-  // the fix is a native window for the 3D view. Until then this is an expected
-  // failure, reported as XFAIL, and turns into XPASS when it is fixed.
+  // Known, open (issue 6): each repaint of the window (UpdateRequest) costs 30-100 ms
+  // because the VTK QOpenGLWidget makes Qt compose the whole window through software
+  // GL (llvmpipe under Xvfb); measured with JW_TRACE_SLOW_EVENTS=1, which also names
+  // the GUI steps over 15 ms (refreshTree 20-30 ms, onRunFinished 20-80 ms). The fix is
+  // to take the 3D view out of the widget window (off-screen VTK into an image, or a
+  // separate native window). Until then an expected failure (XFAIL; XPASS once fixed).
   if (worst > 50.0) QEXPECT_FAIL("", "window repaints through the VTK QOpenGLWidget stall 90-160 ms (open)", Continue);
   QVERIFY2(worst <= 50.0, qPrintable(QString("event loop stalled %1 ms").arg(worst)));
   // Several at once: at least as many as the pool's idealThreadCount. (A job still
@@ -227,9 +229,9 @@ class TracingApp : public QApplication {
     t.start();
     const int type = e->type();
     const bool res = QApplication::notify(r, e);
-    if (t.elapsed() > 25)
-      qInfo("slow event %d to %s '%s': %lld ms", type, r->metaObject()->className(), qPrintable(r->objectName()),
-            t.elapsed());
+    if (t.elapsed() > 25)  // a timer is named by its owner (the timer itself is anonymous)
+      qInfo("slow event %d to %s '%s' (in %s): %lld ms", type, r->metaObject()->className(), qPrintable(r->objectName()),
+            r->parent() ? r->parent()->metaObject()->className() : "-", t.elapsed());
     return res;
   }
 };
