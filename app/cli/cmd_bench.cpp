@@ -21,7 +21,7 @@ double rms(const std::vector<double>& v) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"study", "scheme", "repeat"}, {});
+  Args a(argv, {"study", "scheme", "repeat"}, {"no-reference"});
   const std::string path = a.value("study").value_or(findBundledStudy("rssp-reference.json"));
   const int scheme = a.intValue("scheme", 2);
   const int repeat = a.intValue("repeat", 5);
@@ -35,21 +35,26 @@ int run(const std::vector<std::string>& argv) {
   }
   std::sort(cycleWall.begin(), cycleWall.end());
   const double rtol = st.run.integrator.relative_tolerance;
+  const mb::IntegrationStats& rs = last.recorded_stats;
+  std::cout << std::setprecision(4) << st.name << " / " << st.scheme_name << "\n"
+            << "  one steady cycle, rtol " << rtol << ": median " << 1e3 * cycleWall[cycleWall.size() / 2]
+            << " ms, min " << 1e3 * cycleWall.front() << " ms over " << repeat << " runs\n"
+            << "  that cycle: " << rs.steps << " steps, " << rs.rejected_steps << " rejected, " << rs.rhs_evaluations
+            << " evaluations, " << rs.contact_onsets << " contact onsets, " << rs.projections << " projections, "
+            << last.time_s.size() << " output samples\n";
+  if (a.has("no-reference")) return 0;  // for profilers: the timed runs only
   study::Study tight = st;
   tight.run.integrator.relative_tolerance = rtol / 100.0;
   const sim::RunResult ref = sim::runStudy(tight);
   const double rmsDefault = rms(last.slider_a_mps2), rmsTight = rms(ref.slider_a_mps2);
-  std::cout << std::setprecision(4) << st.name << " / " << st.scheme_name << "\n"
-            << "  one steady cycle, rtol " << rtol << ": median " << 1e3 * cycleWall[cycleWall.size() / 2]
-            << " ms, min " << 1e3 * cycleWall.front() << " ms over " << repeat << " runs (" << last.stats.steps
-            << " steps, " << last.stats.rhs_evaluations << " evaluations incl. settling)\n"
-            << "  acceleration RMS " << rmsDefault << " m/s^2 vs " << rmsTight << " m/s^2 at rtol " << rtol / 100.0
+  std::cout << "  acceleration RMS " << rmsDefault << " m/s^2 vs " << rmsTight << " m/s^2 at rtol " << rtol / 100.0
             << ": " << 100.0 * std::abs(rmsDefault - rmsTight) / rmsTight << " % apart\n";
   return 0;
 }
 
-const CliRegistration reg({"bench", "bench [--study STUDY.json] [--scheme N] [--repeat R]",
-                           "Time one steady crank cycle and check the default tolerance against a 100x tighter one.", run});
+const CliRegistration reg({"bench", "bench [--study STUDY.json] [--scheme N] [--repeat R] [--no-reference]",
+                           "Time one steady crank cycle and check the default tolerance against a 100x tighter one "
+                           "(--no-reference: timing only, for profilers).", run});
 
 }  // namespace
 }  // namespace jw::cli

@@ -16,6 +16,64 @@ namespace {
 Vec3 toBody(const Body* b, const Vec3& v_W) { return b ? Vec3(b->R_WB.transpose() * v_W) : v_W; }
 Vec3 pointToBody(const Body* b, const Vec3& p_W) { return b ? Vec3(b->R_WB.transpose() * (p_W - b->p_WBo_W)) : p_W; }
 
+// A 6 x 6 LU factorisation with partial pivoting, row-major in place; false
+// when a pivot is negligible against the largest entry. Written out because
+// Eigen's general kernel spends about five times as long on this size, and it
+// runs at every evaluation.
+bool luFactor6(double* a, int* perm) {
+  double scale = 0.0;
+  for (int k = 0; k < 36; ++k) scale = std::max(scale, std::abs(a[k]));
+  for (int i = 0; i < 6; ++i) perm[i] = i;
+  for (int c = 0; c < 6; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 6; ++r)
+      if (std::abs(a[6 * r + c]) > std::abs(a[6 * p + c])) p = r;
+    if (!(std::abs(a[6 * p + c]) > 1e-12 * scale)) return false;
+    if (p != c) {
+      for (int k = 0; k < 6; ++k) std::swap(a[6 * p + k], a[6 * c + k]);
+      std::swap(perm[p], perm[c]);
+    }
+    const double inv = 1.0 / a[6 * c + c];
+    for (int r = c + 1; r < 6; ++r) {
+      const double f = a[6 * r + c] * inv;
+      a[6 * r + c] = f;
+      if (f != 0.0)
+        for (int k = c + 1; k < 6; ++k) a[6 * r + k] -= f * a[6 * c + k];
+    }
+  }
+  return true;
+}
+
+// Solves A x = b with the factors of luFactor6 (P A = L U).
+void luSolve6(const double* a, const int* perm, const double* b, double* x) {
+  for (int i = 0; i < 6; ++i) {
+    double v = b[perm[i]];
+    for (int k = 0; k < i; ++k) v -= a[6 * i + k] * x[k];
+    x[i] = v;
+  }
+  for (int i = 5; i >= 0; --i) {
+    double v = x[i];
+    for (int k = i + 1; k < 6; ++k) v -= a[6 * i + k] * x[k];
+    x[i] = v / a[6 * i + i];
+  }
+}
+
+// Solves A^T x = b with the same factors: U^T L^T P x = b.
+void luSolveTransposed6(const double* a, const int* perm, const double* b, double* x) {
+  double z[6];
+  for (int i = 0; i < 6; ++i) {
+    double v = b[i];
+    for (int k = 0; k < i; ++k) v -= a[6 * k + i] * z[k];
+    z[i] = v / a[6 * i + i];
+  }
+  for (int i = 5; i >= 0; --i) {
+    double v = z[i];
+    for (int k = i + 1; k < 6; ++k) v -= a[6 * k + i] * z[k];
+    z[i] = v;
+  }
+  for (int i = 0; i < 6; ++i) x[perm[i]] = z[i];
+}
+
 double wrapPi(double a) {
   a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
   if (a < 0) a += 2.0 * std::numbers::pi;
@@ -166,17 +224,51 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
   }
   m_ = 0;
   rowsOfBody_.assign(nb_, {});
+  std::vector<std::vector<int>> groundRowsOfBody(nb_);
   for (const Primitive& p : prims_) {
     for (int r = 0; r < p.rows(); ++r) {
       if (p.body_i >= 0) rowsOfBody_[p.body_i].push_back(m_ + r);
       if (p.body_j >= 0) rowsOfBody_[p.body_j].push_back(m_ + r);
+      if (p.body_i < 0 && p.body_j >= 0) groundRowsOfBody[p.body_j].push_back(m_ + r);
+      if (p.body_j < 0 && p.body_i >= 0) groundRowsOfBody[p.body_i].push_back(m_ + r);
     }
     m_ += p.rows();
   }
-  first_.assign(m_, 0);
-  for (int r = 0; r < m_; ++r) first_[r] = r;
+  // Driven bodies: six rows to the ground alone. (More would be redundant and
+  // fewer leave it free; six dependent ones fail the rank check below.)
+  drivenIndex_.assign(nb_, -1);
+  std::vector<char> drivenRow(m_, 0);
+  for (int b = 0; b < nb_; ++b) {
+    if (groundRowsOfBody[b].size() != 6) continue;
+    DrivenBody d;
+    d.body = b;
+    for (int k = 0; k < 6; ++k) {
+      d.rows[k] = groundRowsOfBody[b][k];
+      drivenRow[d.rows[k]] = 1;
+    }
+    drivenIndex_[b] = static_cast<int>(driven_.size());
+    driven_.push_back(d);
+  }
+  compact_.assign(m_, -1);
+  freeRows_.clear();
+  for (int r = 0; r < m_; ++r)
+    if (!drivenRow[r]) {
+      compact_[r] = static_cast<int>(freeRows_.size());
+      freeRows_.push_back(r);
+    }
+  mF_ = static_cast<int>(freeRows_.size());
+  freeRowsOfBody_.assign(nb_, {});
+  drivenBodyOfRow_.assign(mF_, -1);
   for (int b = 0; b < nb_; ++b)
-    for (int r : rowsOfBody_[b]) first_[r] = std::min(first_[r], rowsOfBody_[b].front());
+    for (int r : rowsOfBody_[b]) {
+      if (compact_[r] < 0) continue;
+      if (drivenIndex_[b] >= 0) drivenBodyOfRow_[compact_[r]] = b;
+      else freeRowsOfBody_[b].push_back(compact_[r]);
+    }
+  first_.assign(mF_, 0);
+  for (int r = 0; r < mF_; ++r) first_[r] = r;
+  for (int b = 0; b < nb_; ++b)
+    for (int r : freeRowsOfBody_[b]) first_[r] = std::min(first_[r], freeRowsOfBody_[b].front());
   for (int b = 0; b < nb_; ++b)
     if (static_cast<int>(rowsOfBody_[b].size()) > kMaxRowsPerBody)
       throw std::invalid_argument("body '" + model_.bodies[b].name + "' has more than " +
@@ -189,10 +281,12 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
   S_.resize(m_, m_);
   gamma_.resize(m_);
   Q_.resize(6 * nb_);
-  rhs_.resize(m_);
+  rhs_.resize(mF_);
   lambda_.resize(m_);
+  gammaF_.resize(mF_);
+  lambdaF_.resize(mF_);
   udot_.resize(6 * nb_);
-  sbuf_.assign(static_cast<size_t>(m_) * m_, 0.0);
+  sbuf_.assign(static_cast<size_t>(mF_) * mF_, 0.0);
   ybuf_.assign(static_cast<size_t>(2 * m_) * 6, 0.0);
   Qf_.resize(6 * nb_);
   if (model_.sensor) {
@@ -204,7 +298,7 @@ System::System(const Model& model) : model_(model), nb_(static_cast<int>(model.b
 
   // Redundant or conflicting joints make C M^-1 C^T singular: refuse them here, with names.
   fillKinematics(assemblyState(), kin_);
-  assemble(assemblyState(), 0.0, kin_, C_, nullptr, nullptr, nullptr);
+  assemble(assemblyState(), 0.0, kin_, &C_, nullptr, nullptr, nullptr);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(C_);
   lu.setThreshold(1e-10);
   if (lu.rank() < m_)
@@ -299,9 +393,10 @@ double System::driverAcceleration_radps2(double phase_rad, double t) const {
   return 0.0;
 }
 
-void System::assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd& C,
+void System::assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd* Cp,
                       Eigen::VectorXd* gamma, Eigen::VectorXd* nu, Eigen::VectorXd* phi) const {
-  C.setZero();
+  Eigen::MatrixXd& C = Cp ? *Cp : C_;  // only written when asked for (if (Cp) below)
+  if (Cp) C.setZero();
   if (gamma) gamma->setZero();
   if (nu) nu->setZero();
   static const BodyKinematics groundKin{};
@@ -312,7 +407,11 @@ void System::assemble(const State& y, double t, const std::vector<BodyKinematics
     return b >= 0 ? Vec3(k[b].v_W + k[b].w_W.cross(k[b].R_WB * s_B)) : Vec3::Zero();
   };
   // Jacobian of a body-fixed vector's rate with respect to omega_B: d(R v_B)/dt = -R skew(v_B) omega_B.
-  auto rotJ = [&](int b, const Vec3& v_B) -> Mat3 { return -(k[b].R_WB * skew(v_B)); };
+  auto rotJ = [&](int b, const Vec3& v_B) -> Mat3 { return -(skew(k[b].R_WB * v_B) * k[b].R_WB); };
+  // x^T rotJ(b, v_B) = -((R^T x) x v_B)^T: one matrix-vector product instead of a matrix product.
+  auto rowRotJ = [&](int b, const Vec3& x_W, const Vec3& v_B) -> Vec3 {
+    return -(k[b].R_WB.transpose() * x_W).cross(v_B);
+  };
 
   int row = 0;
   for (const Primitive& p : prims_) {
@@ -321,11 +420,11 @@ void System::assemble(const State& y, double t, const std::vector<BodyKinematics
     switch (p.kind) {
       case Primitive::Kind::Point: {
         const Vec3 siW = vecW(i, p.s_i_B), sjW = vecW(j, p.s_j_B);
-        if (j >= 0) {
+        if (Cp && j >= 0) {
           C.block<3, 3>(row, 6 * j).setIdentity();
           C.block<3, 3>(row, 6 * j + 3) = rotJ(j, p.s_j_B);
         }
-        if (i >= 0) {
+        if (Cp && i >= 0) {
           C.block<3, 3>(row, 6 * i) = -Mat3::Identity();
           C.block<3, 3>(row, 6 * i + 3) = -rotJ(i, p.s_i_B);
         }
@@ -336,8 +435,8 @@ void System::assemble(const State& y, double t, const std::vector<BodyKinematics
       }
       case Primitive::Kind::Dot1: {
         const Vec3 aW = vecW(i, p.a_i_B), bW = vecW(j, p.b_j_B);
-        if (i >= 0) C.block<1, 3>(row, 6 * i + 3) = bW.transpose() * rotJ(i, p.a_i_B);
-        if (j >= 0) C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * rotJ(j, p.b_j_B);
+        if (Cp && i >= 0) C.block<1, 3>(row, 6 * i + 3) = rowRotJ(i, bW, p.a_i_B).transpose();
+        if (Cp && j >= 0) C.block<1, 3>(row, 6 * j + 3) = rowRotJ(j, aW, p.b_j_B).transpose();
         const Vec3 adot = ki.w_W.cross(aW), bdot = kj.w_W.cross(bW);
         if (gamma)
           (*gamma)(row) = -(bW.dot(ki.w_W.cross(adot)) + aW.dot(kj.w_W.cross(bdot)) + 2.0 * adot.dot(bdot));
@@ -349,13 +448,13 @@ void System::assemble(const State& y, double t, const std::vector<BodyKinematics
         const Vec3 siW = vecW(i, p.s_i_B), sjW = vecW(j, p.s_j_B);
         const Vec3 d = pointW(j, p.s_j_B) - pointW(i, p.s_i_B);
         const Vec3 ddot = pointVel(j, p.s_j_B) - pointVel(i, p.s_i_B);
-        if (i >= 0) {
+        if (Cp && i >= 0) {
           C.block<1, 3>(row, 6 * i) = -aW.transpose();
-          C.block<1, 3>(row, 6 * i + 3) = d.transpose() * rotJ(i, p.a_i_B) - aW.transpose() * rotJ(i, p.s_i_B);
+          C.block<1, 3>(row, 6 * i + 3) = (rowRotJ(i, d, p.a_i_B) + p.a_i_B.cross(p.s_i_B)).transpose();
         }
-        if (j >= 0) {
+        if (Cp && j >= 0) {
           C.block<1, 3>(row, 6 * j) = aW.transpose();
-          C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * rotJ(j, p.s_j_B);
+          C.block<1, 3>(row, 6 * j + 3) = rowRotJ(j, aW, p.s_j_B).transpose();
         }
         const Vec3 adot = ki.w_W.cross(aW);
         if (gamma)
@@ -366,8 +465,8 @@ void System::assemble(const State& y, double t, const std::vector<BodyKinematics
       }
       case Primitive::Kind::Driver: {
         const Vec3 aW = vecW(i, p.a_i_B);
-        if (j >= 0) C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * kj.R_WB;
-        if (i >= 0) C.block<1, 3>(row, 6 * i + 3) = -aW.transpose() * ki.R_WB;
+        if (Cp && j >= 0) C.block<1, 3>(row, 6 * j + 3) = aW.transpose() * kj.R_WB;
+        if (Cp && i >= 0) C.block<1, 3>(row, 6 * i + 3) = -aW.transpose() * ki.R_WB;
         const double phase = y[phaseOffset()];
         if (gamma)
           (*gamma)(row) = driverAcceleration_radps2(phase, t) - ki.w_W.cross(aW).dot(kj.w_W - ki.w_W);
@@ -491,25 +590,27 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
   for (size_t c = 0; c < clearances_.size(); ++c)
     contactForces(clearances_[c], kin_, Q_, powers, contacts ? &(*contacts)[c] : nullptr);
 
-  assemble(y, t, kin_, C_, &gamma_, nullptr, nullptr);
-  // S = C M^-1 C^T, summed body by body over the rows that touch each body (a
-  // joint row touches at most two bodies: S is mostly sparse). Plain loops on
-  // row-major buffers: at this size (about 15 x 15) they beat Eigen's general
-  // kernels several times over.
-  const int m = m_;
+  assemble(y, t, kin_, &C_, &gamma_, nullptr, nullptr);
+  solveDrivenBodies();
+  // S = C M^-1 C^T over the free rows and bodies, summed body by body over the
+  // rows that touch each body (a joint row touches at most two bodies: S is
+  // mostly sparse). Plain loops on row-major buffers: at this size (about 15 x
+  // 15) they beat Eigen's general kernels several times over.
+  const int m = mF_;
   double* S = sbuf_.data();
   std::fill(S, S + m * m, 0.0);
   {
     double* Y = ybuf_.data();
     for (int b = 0; b < nb_; ++b) {
-      const std::vector<int>& idx = rowsOfBody_[b];
+      if (drivenIndex_[b] >= 0) continue;
+      const std::vector<int>& idx = freeRowsOfBody_[b];
       const int k = static_cast<int>(idx.size());
       const double invMass = 1.0 / model_.bodies[b].mass_kg;
       const Mat3& Ji = inertiaInv_[b];
       for (int r = 0; r < k; ++r, Y += 6) {
         const int row = idx[r];
         double c[6];
-        for (int j = 0; j < 6; ++j) c[j] = C_(row, 6 * b + j);
+        for (int j = 0; j < 6; ++j) c[j] = C_(freeRows_[row], 6 * b + j);
         Y[0] = c[0] * invMass;
         Y[1] = c[1] * invMass;
         Y[2] = c[2] * invMass;
@@ -517,7 +618,7 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
         for (int cc = 0; cc <= r; ++cc) {
           const int col = idx[cc];
           double v = 0.0;
-          for (int j = 0; j < 6; ++j) v += Y[j] * C_(col, 6 * b + j);
+          for (int j = 0; j < 6; ++j) v += Y[j] * C_(freeRows_[col], 6 * b + j);
           S[row * m + col] += v;
           if (col != row) S[col * m + row] += v;
         }
@@ -562,6 +663,7 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
     addGuideFriction(Qf_, &powers[kWorkGuideFriction]);
   }
   for (int b = 0; b < nb_; ++b) {
+    if (drivenIndex_[b] >= 0) continue;
     double f[6];
     for (int j = 0; j < 6; ++j) f[j] = Qf_(6 * b + j);
     for (int row : rowsOfBody_[b]) {
@@ -572,6 +674,19 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
     for (int j = 0; j < 3; ++j) udot_(6 * b + j) = f[j] * invMass;
     const Mat3& Ji = inertiaInv_[b];
     for (int j = 0; j < 3; ++j) udot_(6 * b + 3 + j) = Ji(j, 0) * f[3] + Ji(j, 1) * f[4] + Ji(j, 2) * f[5];
+  }
+  // The driven bodies' own multipliers from their equations of motion:
+  // A^T lambda_D = Q - M udot - (other rows)^T lambda.
+  for (const DrivenBody& dv : driven_) {
+    const int b = dv.body;
+    Eigen::Matrix<double, 6, 1> f = Qf_.segment<6>(6 * b);
+    for (int row : rowsOfBody_[b])
+      if (compact_[row] >= 0) f -= C_.block<1, 6>(row, 6 * b).transpose() * lambda_(row);
+    f.head<3>() -= model_.bodies[b].mass_kg * udot_.segment<3>(6 * b);
+    f.tail<3>() -= inertia_[b] * udot_.segment<3>(6 * b + 3);
+    double l[6];
+    luSolveTransposed6(dv.lu, dv.perm, f.data(), l);
+    for (int k = 0; k < 6; ++k) lambda_(dv.rows[k]) = l[k];
   }
 
   dydt.resize(y.size());
@@ -608,14 +723,34 @@ void System::evaluate(const State& y, State& dydt, double t, std::vector<Contact
   }
 }
 
+void System::solveDrivenBodies() const {
+  for (const DrivenBody& dv : driven_) {
+    double g[6], x[6];
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j < 6; ++j) dv.lu[6 * k + j] = C_(dv.rows[k], 6 * dv.body + j);
+      g[k] = gamma_(dv.rows[k]);
+    }
+    if (!luFactor6(dv.lu, dv.perm))
+      throw std::runtime_error("the constraint equations became singular (a joint locked up or the state diverged)");
+    luSolve6(dv.lu, dv.perm, g, x);
+    for (int j = 0; j < 6; ++j) udot_(6 * dv.body + j) = x[j];
+  }
+  for (int r = 0; r < mF_; ++r) {
+    gammaF_(r) = gamma_(freeRows_[r]);
+    const int b = drivenBodyOfRow_[r];
+    if (b >= 0) gammaF_(r) -= C_.block<1, 6>(freeRows_[r], 6 * b).dot(udot_.segment<6>(6 * b));
+  }
+}
+
 void System::solveMultipliers(const Eigen::VectorXd& Q) const {
-  const int m = m_;
+  const int m = mF_;
   const double* S = sbuf_.data();
-  for (int r = 0; r < m; ++r) rhs_(r) = -gamma_(r);
+  for (int r = 0; r < m; ++r) rhs_(r) = -gammaF_(r);
   const double* Y = ybuf_.data();
   for (int b = 0; b < nb_; ++b) {
+    if (drivenIndex_[b] >= 0) continue;
     const double* Qb = Q.data() + 6 * b;
-    for (int row : rowsOfBody_[b]) {
+    for (int row : freeRowsOfBody_[b]) {
       double v = 0.0;
       for (int j = 0; j < 6; ++j) v += Y[j] * Qb[j];
       rhs_(row) += v;
@@ -623,18 +758,20 @@ void System::solveMultipliers(const Eigen::VectorXd& Q) const {
     }
   }
   const int* first = first_.data();
+  double* lam = lambdaF_.data();
   for (int i = 0; i < m; ++i) {
     double v = rhs_(i);
     const double* Li = S + i * m;
-    for (int q = first[i]; q < i; ++q) v -= Li[q] * lambda_(q);
-    lambda_(i) = v / Li[i];
+    for (int q = first[i]; q < i; ++q) v -= Li[q] * lam[q];
+    lam[i] = v / Li[i];
   }
   for (int i = m - 1; i >= 0; --i) {
-    double v = lambda_(i);
+    double v = lam[i];
     for (int q = i + 1; q < m; ++q)
-      if (first[q] <= i) v -= S[q * m + i] * lambda_(q);
-    lambda_(i) = v / S[i * m + i];
+      if (first[q] <= i) v -= S[q * m + i] * lam[q];
+    lam[i] = v / S[i * m + i];
   }
+  for (int r = 0; r < m; ++r) lambda_(freeRows_[r]) = lam[r];
 }
 
 double System::addGuideFriction(Eigen::VectorXd& Q, double* power) const {
@@ -703,14 +840,14 @@ Eigen::VectorXd System::multipliers(const State& y, double t) const {
 Eigen::VectorXd System::positionErrors(const State& y) const {
   fillKinematics(y, kin_);
   Eigen::VectorXd phi(m_);
-  assemble(y, 0.0, kin_, C_, nullptr, nullptr, &phi);
+  assemble(y, 0.0, kin_, nullptr, nullptr, nullptr, &phi);  // no Jacobian: called after every step
   return phi;
 }
 
 Eigen::VectorXd System::velocityErrors(const State& y) const {
   fillKinematics(y, kin_);
   Eigen::VectorXd nu(m_);
-  assemble(y, 0.0, kin_, C_, nullptr, &nu, nullptr);
+  assemble(y, 0.0, kin_, &C_, nullptr, &nu, nullptr);
   Eigen::VectorXd u(6 * nb_);
   for (int b = 0; b < nb_; ++b)
     for (int k = 0; k < 6; ++k) u(6 * b + k) = y[uOffset(b) + k];
@@ -722,7 +859,7 @@ int System::project(State& y, double positionTolerance, int maxIterations) const
   Eigen::VectorXd phi(m_);
   for (; it < maxIterations; ++it) {
     fillKinematics(y, kin_);
-    assemble(y, 0.0, kin_, C_, nullptr, nullptr, &phi);
+    assemble(y, 0.0, kin_, &C_, nullptr, nullptr, &phi);
     if (phi.lpNorm<Eigen::Infinity>() <= positionTolerance) break;
     for (int b = 0; b < nb_; ++b) {
       Y_.middleCols<3>(6 * b) = C_.middleCols<3>(6 * b) / model_.bodies[b].mass_kg;
@@ -758,7 +895,7 @@ int System::project(State& y, double positionTolerance, int maxIterations) const
 void System::projectVelocities(State& y) const {
   fillKinematics(y, kin_);
   Eigen::VectorXd nu(m_);
-  assemble(y, 0.0, kin_, C_, nullptr, &nu, nullptr);
+  assemble(y, 0.0, kin_, &C_, nullptr, &nu, nullptr);
   Eigen::VectorXd u(6 * nb_);
   for (int b = 0; b < nb_; ++b)
     for (int k = 0; k < 6; ++k) u(6 * b + k) = y[uOffset(b) + k];

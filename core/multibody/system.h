@@ -144,9 +144,11 @@ class System {
   void solveMultipliers(const Eigen::VectorXd& Q) const;  // lambda_ from the factorised S and rhs of Q
   // Adds guide friction forces for normal reactions taken from lambda_; returns the largest normal force change.
   double addGuideFriction(Eigen::VectorXd& Q, double* power) const;
-  // Jacobian C (m x 6n), velocity right-hand side nu, gamma; optionally position errors.
-  void assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd& C,
+  // Jacobian C (m x 6n, skipped when null), velocity right-hand side nu, gamma; optionally position errors.
+  void assemble(const State& y, double t, const std::vector<BodyKinematics>& k, Eigen::MatrixXd* C,
                 Eigen::VectorXd* gamma, Eigen::VectorXd* nu, Eigen::VectorXd* phi) const;
+  // Accelerations of the driven bodies from their own rows; the other rows' gamma less their share (gammaF_).
+  void solveDrivenBodies() const;
   double clearanceOf(const ClearanceRuntime& cr, const BodyKinematics& ks, const Vec3& n_W) const;
   void contactForces(const ClearanceRuntime& cr, const std::vector<BodyKinematics>& k, Eigen::VectorXd& Q,
                      double* powers, ContactSample* out) const;
@@ -157,7 +159,26 @@ class System {
   static constexpr int kMaxRowsPerBody = 36;
   std::vector<Primitive> prims_;
   std::vector<std::vector<int>> rowsOfBody_;  // constraint rows that involve each body (ascending)
-  std::vector<int> first_;                     // first row sharing a body with each row: the envelope of S
+  // A driven body: exactly six rows tie it to the ground alone (a crank on a
+  // revolute joint with its driver; a body fixed to the ground), so those rows
+  // fix its acceleration by themselves and the Schur complement needs only the
+  // other rows and bodies: the KKT system splits into blocks. Same solution,
+  // about half the work for the RSSP (14 rows -> 8, in two diagonal blocks).
+  struct DrivenBody {
+    int body = -1;
+    int rows[6] = {};
+    // LU with partial pivoting of the rows' 6 x 6 Jacobian block, row-major in place, and its row order.
+    mutable double lu[36] = {};
+    mutable int perm[6] = {};
+  };
+  std::vector<DrivenBody> driven_;
+  std::vector<int> drivenIndex_;              // per body: index in driven_, or -1 (a free body)
+  std::vector<int> compact_;                  // per row: index among the free rows (in S), -1 for a driven row
+  std::vector<int> freeRows_;                 // per free row (compact): its row
+  std::vector<int> drivenBodyOfRow_;          // per free row (compact): the driven body it also touches, or -1
+  int mF_ = 0;                                // free rows: the size of S
+  std::vector<std::vector<int>> freeRowsOfBody_;  // per free body: its rows, compact indices (ascending)
+  std::vector<int> first_;                     // per free row: first free row sharing a body with it, the envelope of S
   int driverRow_ = -1;
   std::vector<ClearanceRuntime> clearances_;
   std::vector<GuideRuntime> guides_;
@@ -168,6 +189,7 @@ class System {
   mutable std::vector<BodyKinematics> kin_;
   mutable Eigen::MatrixXd C_, Y_, S_;
   mutable Eigen::VectorXd gamma_, Q_, rhs_, lambda_, udot_;
+  mutable Eigen::VectorXd gammaF_, lambdaF_;  // over the free rows (compact)
   mutable std::vector<double> ybuf_;  // rows of C M^-1, per body, 6 values each
   mutable Eigen::VectorXd Qf_;
   mutable std::vector<double> sbuf_;  // C M^-1 C^T, row-major, factorised in place (SPD: joints not redundant)

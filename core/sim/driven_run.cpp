@@ -92,10 +92,19 @@ RunResult runStudy(const study::Study& st, const RunOptions& opt) {
     std::vector<double> samples;
     samples.reserve(n);
     for (long k = 1; k < n; ++k) samples.push_back(t0 + k / fs);
+    const mb::IntegrationStats before = integ.stats();
     const auto rec0 = std::chrono::steady_clock::now();
     record(t0, y);
     ok = integ.integrate(y, t, driven ? samples.back() : tEnd, samples, record, progress);
     res.recorded_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - rec0).count();
+    res.recorded_stats = integ.stats();
+    mb::IntegrationStats& rs = res.recorded_stats;
+    rs.steps -= before.steps;
+    rs.rejected_steps -= before.rejected_steps;
+    rs.rhs_evaluations -= before.rhs_evaluations;
+    rs.contact_onsets -= before.contact_onsets;
+    rs.contact_separations -= before.contact_separations;
+    rs.projections -= before.projections;
   }
   res.cancelled = !ok;
   res.stats = integ.stats();

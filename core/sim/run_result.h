@@ -33,6 +33,7 @@ struct RunResult {
   std::vector<double> guide_friction_N;      // friction force in the first prismatic guide with friction
 
   mb::IntegrationStats stats;
+  mb::IntegrationStats recorded_stats;  // the recorded cycles alone (counts only; drift and step extremes as in stats)
   std::vector<mb::ContactEvent> events;
   std::vector<ContactInterval> free_flights;
   EnergyBalance energy;
