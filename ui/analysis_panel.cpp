@@ -320,8 +320,11 @@ void AnalysisPanel::showReport(const QByteArray& json, const QString& origin) {
     setRow(effects_, 0, {tr("none significant"), QString(), QString(), QString(), QString(),
                          tr("the residual is within what noise and model sensitivity explain")});
   }
+  // The evidence is a sentence: it wraps in its column (stretched to the panel) instead of running off.
   effects_->resizeColumnsToContents();
-  effects_->setColumnWidth(5, std::max(effects_->columnWidth(5), 320));
+  effects_->setColumnWidth(5, 280);
+  effects_->setWordWrap(true);
+  effects_->resizeRowsToContents();
 
   const QJsonArray cands = r.value("candidates").toArray();
   candidates_->setRowCount(static_cast<int>(cands.size()));
