@@ -19,8 +19,10 @@ echo "ci-sanitizers: built in $(( built - start )) s (log: $B/build.log)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:strict_init_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
-# The engine-robustness test runs fewer studies under ASan (same seed, a prefix).
-export JW_ROBUSTNESS_STUDIES=${JW_ROBUSTNESS_STUDIES:-200}
+# The engine-robustness test runs fewer studies under ASan (same seed, a
+# prefix); instrumented code runs 3-5x slower, past QtTest's 5 min per function.
+export JW_ROBUSTNESS_STUDIES=${JW_ROBUSTNESS_STUDIES:-100}
+export QTEST_FUNCTION_TIMEOUT=${QTEST_FUNCTION_TIMEOUT:-1200000}
 status=0
 ctest --test-dir "$B" --output-on-failure -j2 ${JW_ASAN_CTEST_ARGS:-} || status=$?
 echo "ci-sanitizers: ctest in $(( $(date +%s) - built )) s, total $(( $(date +%s) - start )) s"
