@@ -231,7 +231,13 @@ struct Trial {
   std::vector<double> t, th, a;  // complete revolutions only; th aligned
   int cycles = 0;
   double rev0 = 0.0;  // angle of the first complete revolution boundary
+  // every steady sample, for the resampling on the crank angle: the samples
+  // just outside the complete revolutions let it interpolate their ends
+  std::vector<double> thAll, aAll;
 };
+
+// The complete revolutions of a trial on the crank-angle grid.
+signal::CycleSet trialCycles(const Trial& tr, int N) { return signal::resampleOnCrankAngle(tr.thAll, tr.aAll, N); }
 
 }  // namespace
 
@@ -745,6 +751,8 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     tr.name = mt.name;
     tr.cycles = static_cast<int>(std::lround((r1 - r0) / kTwoPi));
     tr.rev0 = r0;
+    tr.thAll.assign(mt.angle_rad.begin() + b, mt.angle_rad.begin() + e);
+    tr.aAll.assign(mt.accel_mps2.begin() + b, mt.accel_mps2.begin() + e);
     for (std::size_t i = b; i < e; ++i)
       if (mt.angle_rad[i] >= r0 && mt.angle_rad[i] < r1) {
         tr.t.push_back(mt.time_s[i]);
@@ -802,8 +810,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   }
 
   auto cycleMean = [&](const Trial& tr) {
-    auto cs = signal::resampleOnCrankAngle(tr.th, tr.a, N);
-    return signal::averageCycles(cs);
+    return signal::averageCycles(trialCycles(tr, N));
   };
   if (A.phaseFree_) {
     // each trial's phase from the correlation of its cycle average with the simulation
@@ -815,6 +822,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       w[0] = 0;
       const double d = A.bestShift(T, nominal.S, w);
       for (auto& x : tr.th) x += d;
+      for (auto& x : tr.thAll) x += d;
       tr.rev0 += d;
     }
   }
@@ -824,7 +832,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   std::vector<std::vector<double>> Tg;
   for (const auto& tr : A.trials_) {
     auto pa = cycleMean(tr);
-    if (static_cast<int>(pa.mean.size()) != N) {  // fewer than one locked revolution: take the samples directly
+    if (pa.curves == 0 || static_cast<int>(pa.mean.size()) != N) {  // no complete revolution on the grid: take the samples directly
       pa.mean.assign(N, 0.0);
       for (int k = 0; k < N; ++k) pa.mean[k] = periodicSample(tr.th, tr.a, kTwoPi * k / N);
     }
@@ -847,7 +855,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     std::vector<double> bandCyc(nb, 0.0);
     double dofCyc = 0, cycTot = 0;
     for (const auto& tr : A.trials_) {
-      auto cs = signal::resampleOnCrankAngle(tr.th, tr.a, N);
+      auto cs = trialCycles(tr, N);
       const int C = static_cast<int>(cs.cycles.size());
       if (C < 2) continue;
       std::vector<std::vector<cd>> Cc;
@@ -874,7 +882,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     rep.notes.push_back("noise floor from the trial-to-trial spread of " + std::to_string(nT) +
                         " trial averages (or the cycle-to-cycle spread, when larger)");
   } else {
-    auto cs = signal::resampleOnCrankAngle(A.trials_[0].th, A.trials_[0].a, N);
+    auto cs = trialCycles(A.trials_[0], N);
     const int C = static_cast<int>(cs.cycles.size());
     noiseUnits = C;
     if (C < 2) throw std::invalid_argument("explain: one trial of one revolution gives no noise floor; record more");

@@ -38,6 +38,7 @@ inline CaseResult runRig(const std::string& label, const jw::analysis::Synthetic
   for (const auto& f : files) {
     const std::string path = dir.path().toStdString() + "/" + f.name;
     std::ofstream(path) << f.csv;
+    if (const char* keep = std::getenv("JW_KEEP_CSV")) std::ofstream(std::string(keep) + "/" + f.name) << f.csv;
     auto rec = jw::io::readRigCsv(path);
     for (auto& t : jw::analysis::trialsFromRecording(rec)) trials.push_back(std::move(t));
   }
