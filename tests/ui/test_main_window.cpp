@@ -65,9 +65,10 @@ void TestMainWindow::showsTreeChartAnd3DView() {
   QVERIFY(QFile::exists(path));
   QVERIFY(showAndWait(w));
 
-  // Tree: the four groups, the reference study with its four schemes.
+  // Tree: the five groups (studies, experiments, simulations, comparisons, sweeps), the reference study with its four schemes.
   QAbstractItemModel* m = w.projectTree()->model();
-  QCOMPARE(m->rowCount(), 4);
+  QCOMPARE(m->rowCount(), 5);
+  QVERIFY(m->index(4, 0).data().toString().startsWith("Sweeps"));
   const QModelIndex studies = m->index(0, 0);
   QVERIFY(studies.data().toString().startsWith("Studies"));
   QCOMPARE(m->rowCount(studies), 1);
