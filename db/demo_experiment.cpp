@@ -26,7 +26,7 @@ std::vector<int> demoSchemes() { return {1, 2, 3}; }
 json demoRigEffects() {
   return {{"driver",
            {{"type", "speed_harmonics_of_angle"},
-            {"harmonics", json::array({{{"order", 2}, {"relative_amplitude", 0.03}, {"phase_deg", 40.0}}})}}}};
+            {"harmonics", json::array({{{"order", 2}, {"relative_amplitude", 0.06}, {"phase_deg", 40.0}}})}}}};
 }
 
 analysis::SyntheticRigOptions demoRigOptions(int scheme) {
@@ -49,7 +49,7 @@ namespace {
 QString demoNotes(const analysis::SyntheticRigOptions& o) {
   return QStringLiteral(
              "SYNTHETIC demo data from the JointWear engine, not a rig measurement: scheme %1 simulated with an "
-             "undeclared 2nd-order crank speed ripple (3 %, 40 deg) and white sensor noise %2 m/s^2, %3 trials "
+             "undeclared 2nd-order crank speed ripple (6 %, 40 deg) and white sensor noise %2 m/s^2, %3 trials "
              "(noise seeds from %4). Use it to try the comparison and Explain residual.")
       .arg(o.scheme)
       .arg(o.noise_mps2)

@@ -22,7 +22,8 @@ namespace jw::db {
 // The schemes that get a demo experiment.
 std::vector<int> demoSchemes();
 
-// The undeclared effect of the demo rig: a 2nd-order crank speed ripple of 3 %.
+// The undeclared effect of the demo rig: a 2nd-order crank speed ripple of 6 %
+// (3 % is below the model-form floor of the clearance schemes: explain refuses it).
 nlohmann::json demoRigEffects();
 
 // Everything makeSyntheticRig needs for scheme's demo trials (deterministic:

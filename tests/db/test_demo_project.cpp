@@ -73,7 +73,7 @@ class TestDemoProject : public QObject {
       jw::analysis::SyntheticRigOptions o;  // written out here, not taken from demoRigOptions
       o.scheme = k + 1;
       o.effects = {{"driver", {{"type", "speed_harmonics_of_angle"},
-                               {"harmonics", nlohmann::json::array({{{"order", 2}, {"relative_amplitude", 0.03},
+                               {"harmonics", nlohmann::json::array({{{"order", 2}, {"relative_amplitude", 0.06},
                                                                      {"phase_deg", 40.0}}})}}}};
       o.trials = 3;
       o.cycles = 4;
