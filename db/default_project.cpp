@@ -9,6 +9,7 @@
 #include "core/sim/driven_run.h"
 #include "core/sim/result_channels.h"
 #include "core/study/study.h"
+#include "core/wear/wear_prediction.h"
 #include "db/project.h"
 #include "db/project_items.h"
 #include "db/study_store.h"
@@ -33,6 +34,7 @@ std::string RunOverrides::toJson() const {
   nlohmann::json j = nlohmann::json::object();
   if (cycles > 0) j["cycles"] = cycles;
   if (settling_cycles >= 0) j["settling_cycles"] = settling_cycles;
+  if (wear_hours > 0) j["wear_hours"] = wear_hours;
   return j.dump();
 }
 
@@ -43,6 +45,7 @@ RunOverrides RunOverrides::fromJson(const std::string& json) {
     if (j.contains("cycles") && j["cycles"].is_number_integer()) o.cycles = j["cycles"].get<int>();
     if (j.contains("settling_cycles") && j["settling_cycles"].is_number_integer())
       o.settling_cycles = j["settling_cycles"].get<int>();
+    if (j.contains("wear_hours") && j["wear_hours"].is_number()) o.wear_hours = j["wear_hours"].get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw DbError(std::string("solver settings are not valid JSON: ") + e.what());
   }
@@ -57,7 +60,7 @@ qint64 queueScheme(Project& project, qint64 study_id, const QString& scheme_key,
   SimulationRequest r;
   r.study_id = study_id;
   r.scheme_key = scheme_key;
-  r.name = name;
+  r.name = overrides.wear_hours > 0 ? QStringLiteral("%1 + wear %2 h").arg(name).arg(overrides.wear_hours) : name;
   r.study_json = scheme_key.isEmpty() ? base.toStdString() : schemeStudyJson(base.toStdString(), scheme_key.toStdString());
   r.engine_version = QString::fromLatin1(jw::kEngineName);
   r.solver_settings_json = overrides.toJson();
@@ -72,6 +75,8 @@ ExecuteOutcome executeSimulation(Project& project, qint64 id, const ExecuteCallb
   setSimulationStatus(project, id, SimulationStatus::Running);
   sim::RunResult run;
   double fs = 0.0;
+  std::vector<results::WearMap> wearMaps;
+  std::string wearLog;
   try {
     const nlohmann::json doc = study::parseStudyJson(info.study_json.toStdString(), info.name.toStdString());
     const study::Study st = study::buildStudy(doc, std::nullopt);
@@ -79,10 +84,35 @@ ExecuteOutcome executeSimulation(Project& project, qint64 id, const ExecuteCallb
     sim::RunOptions opt;
     if (o.cycles > 0) opt.cycles = o.cycles;
     if (o.settling_cycles >= 0) opt.settling_cycles = o.settling_cycles;
-    opt.progress = cb.progress;
+    // With a wear prediction the dynamics are the first 10 % of the progress.
+    const double dynShare = o.wear_hours > 0 ? 0.1 : 1.0;
+    if (cb.progress) opt.progress = [&](double f) { return cb.progress(dynShare * f); };
     opt.sample = cb.sample;
     fs = st.outputs.sample_rate_hz;
     run = sim::runStudy(st, opt);
+    if (o.wear_hours > 0 && !run.cancelled) {
+      wear::WearOptions wo;
+      wo.hours = o.wear_hours;
+      if (cb.progress) wo.progress = [&](double f, const std::string&) { return cb.progress(dynShare + (1 - dynShare) * f); };
+      const wear::WearResult w = wear::predictWear(st, wo);
+      if (w.cancelled) {
+        run.cancelled = true;
+      } else {
+        wearMaps.push_back(wear::toWearMap(w.mesh, 181, 360));  // 1 deg: the wear track is a few degrees wide
+        wearLog = QStringLiteral("wear over %1 h (%2 cycles, %3 simulated, %4 jumps): max depth %5 um, quadrants "
+                                 "[%6, %7, %8, %9] um\n")
+                      .arg(w.hours)
+                      .arg(w.cycles)
+                      .arg(w.simulated_cycles)
+                      .arg(w.cycle_jumps)
+                      .arg(w.max_depth_m * 1e6, 0, 'g', 4)
+                      .arg(w.quadrant_max_depth_m[0] * 1e6, 0, 'g', 4)
+                      .arg(w.quadrant_max_depth_m[1] * 1e6, 0, 'g', 4)
+                      .arg(w.quadrant_max_depth_m[2] * 1e6, 0, 'g', 4)
+                      .arg(w.quadrant_max_depth_m[3] * 1e6, 0, 'g', 4)
+                      .toStdString();
+      }
+    }
   } catch (const std::exception& e) {
     out.status = SimulationStatus::Failed;
     out.message = QString::fromStdString(e.what());
@@ -97,9 +127,12 @@ ExecuteOutcome executeSimulation(Project& project, qint64 id, const ExecuteCallb
     setSimulationStatus(project, id, SimulationStatus::Cancelled, out.message);
     return out;
   }
-  saveFinishedSimulation(project, id, sim::toSimulationResult(run, fs));
+  results::SimulationResult result = sim::toSimulationResult(run, fs);
+  result.wear_maps = std::move(wearMaps);
+  result.log = wearLog + result.log;
+  saveFinishedSimulation(project, id, result);
   out.status = SimulationStatus::Done;
-  out.message = QString::fromStdString(run.log);
+  out.message = QString::fromStdString(result.log);
   return out;
 }
 

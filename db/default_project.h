@@ -32,6 +32,9 @@ QByteArray referenceStudyJson();
 struct RunOverrides {
   int cycles = 0;           // recorded crank cycles; 0 = the study's solver.cycles
   int settling_cycles = -1; // -1 = the study's solver.settling_cycles
+  // > 0: after the dynamics, predict the shell's Archard wear over this many hours
+  // (core/wear: worn geometry fed back, cycle jump) and store its wear map.
+  double wear_hours = 0.0;
   std::string toJson() const;
   static RunOverrides fromJson(const std::string& json);
 };

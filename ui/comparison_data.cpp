@@ -1,9 +1,12 @@
 #include "ui/comparison_data.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
+#include <QSqlQuery>
 #include <QJsonObject>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -50,6 +53,47 @@ double studyShellRadius(const QByteArray& studyJson) {
 
 }  // namespace
 
+std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& m) {
+  std::array<double, 4> q{0, 0, 0, 0};
+  if (m.rows < 2 || m.columns < 1 || m.depth_m.size() != static_cast<size_t>(m.rows) * m.columns) {
+    q.fill(NAN);
+    return q;
+  }
+  for (int r = 0; r < m.rows; ++r) {
+    const double th = std::numbers::pi * r / (m.rows - 1);
+    for (int c = 0; c < m.columns; ++c) {
+      const double ph = 2.0 * std::numbers::pi * c / m.columns;
+      const double y = std::sin(th) * std::sin(ph), z = std::cos(th);
+      double psi = std::atan2(z, y) * 180.0 / std::numbers::pi;
+      if (psi < 0) psi += 360.0;
+      const int k = std::clamp(static_cast<int>(psi / 90.0), 0, 3);
+      q[k] = std::max(q[k], m.depth_m[static_cast<size_t>(r) * m.columns + c]);
+    }
+  }
+  return q;
+}
+
+std::array<double, 4> measuredQuadrantDepths_m(db::Project& p, qint64 experimentId, QString* sourceFile) {
+  std::array<double, 4> q{NAN, NAN, NAN, NAN};
+  QSqlQuery r(p.db());
+  r.prepare(QStringLiteral("SELECT data_json, source_file FROM wear_measurements WHERE experiment_id = ? AND kind = 'regions' "
+                           "ORDER BY id"));
+  r.addBindValue(experimentId);
+  if (!r.exec()) return q;
+  while (r.next()) {
+    const QJsonArray regions = QJsonDocument::fromJson(r.value(0).toString().toUtf8()).object()["regions"].toArray();
+    for (const QJsonValue& v : regions) {
+      const QJsonObject o = v.toObject();
+      for (int k = 0; k < 4; ++k)
+        if (std::abs(o["from_deg"].toDouble() - 90.0 * k) < 1e-6 && std::abs(o["to_deg"].toDouble() - 90.0 * (k + 1)) < 1e-6) {
+          q[k] = o["max_depth_m"].toDouble();
+          if (sourceFile) *sourceFile = r.value(1).toString();
+        }
+    }
+  }
+  return q;
+}
+
 ComparisonSelection defaultSelection(db::Project& p) {
   ComparisonSelection sel;
   const auto studies = db::listItems(p, db::ItemKind::Study);
@@ -80,12 +124,20 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
         out.notes << QObject::tr("simulation %1 is %2: not shown").arg(id).arg(s.info.status);
         continue;
       }
+      // The wear map first: a run's map is shown even if its curves cannot be.
+      for (auto& m : db::loadWearMaps(p, id))
+        if (m.surface == "socket") {
+          ShellWearMap w;
+          w.label = QObject::tr("%1 (sim %2)").arg(s.info.name).arg(id);
+          w.schemeKey = s.info.scheme_key;
+          w.simulationId = id;
+          w.quadrantMax_m = quadrantMaxDepth_m(m);
+          w.map = std::move(m);
+          out.shellMaps.push_back(std::move(w));
+          break;
+        }
       const auto channels = db::loadSimulationChannels(p, id);
       s.cycle = sim::lastCrankCycle(channels);
-      if (out.wearMaps.empty()) {
-        out.wearMaps = db::loadWearMaps(p, id);
-        if (!out.wearMaps.empty()) out.wearMapSource = s.info.name;
-      }
       sims.push_back(std::move(s));
     } catch (const std::exception& e) {
       out.notes << QObject::tr("simulation %1: %2").arg(id).arg(QString::fromStdString(e.what()));
@@ -147,6 +199,7 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
   // An index, not a pointer: out.sources grows below (a pointer would dangle).
   std::optional<std::size_t> measuredIndex;
   if (sel.experimentId > 0) {
+    out.measuredQuadrantMax_m = measuredQuadrantDepths_m(p, sel.experimentId, &out.measuredWearSource);
     try {
       const db::ExperimentCurve ec = db::experimentCurve(p, sel.experimentId, "accel_x_mps2", 360);
       const db::ExperimentInfo info = db::loadExperiment(p, sel.experimentId);

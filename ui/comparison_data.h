@@ -8,6 +8,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "core/results/simulation_result.h"
@@ -44,6 +46,14 @@ struct ResidualCurve {
   std::vector<double> angle_deg, residual_mps2;
 };
 
+struct ShellWearMap {
+  QString label;      // "Scheme 3: 0.25 mm clearance + PTFE coating (sim 7)"
+  QString schemeKey;
+  qint64 simulationId = 0;
+  results::WearMap map;
+  std::array<double, 4> quadrantMax_m{NAN, NAN, NAN, NAN};
+};
+
 struct ComparisonData {
   std::vector<SourceCurves> sources;  // the reference first
   std::vector<ResidualCurve> residuals;
@@ -51,8 +61,12 @@ struct ComparisonData {
   std::vector<std::pair<std::size_t, std::size_t>> changes;  // % change rows (from, to)
   QString tableText;  // core's plain-text Table 7
   QStringList notes;  // what was used, what was missing
-  std::vector<results::WearMap> wearMaps;  // of the first selected simulation that has any
-  QString wearMapSource;
+  // The socket wear maps of the selected simulations (one per simulation that has one, in
+  // selection order: e.g. uncoated and coated side by side) and the rig's measured quadrant
+  // depths (NaN where not measured), for the 3D view and the quadrant table.
+  std::vector<ShellWearMap> shellMaps;
+  std::array<double, 4> measuredQuadrantMax_m{NAN, NAN, NAN, NAN};
+  QString measuredWearSource;  // the wear-measurement file, "" without one
   double shellRadius_m = 0.01025;
   double crankSpeed_rpm = 60.0;
 };
@@ -65,6 +79,13 @@ ComparisonData buildComparison(db::Project& project, const ComparisonSelection& 
 // The default selection of a project: the latest finished simulation of each scheme
 // of the first study, and the latest experiment.
 ComparisonSelection defaultSelection(db::Project& project);
+
+// Maximum depth per quadrant of the shell around its x axis (azimuth atan2(z, y)
+// from +y towards +z: [0,90), [90,180), [180,270), [270,360) degrees) of a map
+// stored on the polar/azimuth grid about the socket's z axis.
+std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
+// The quadrant depths of an experiment's "regions" wear measurements (NaN where none).
+std::array<double, 4> measuredQuadrantDepths_m(db::Project& project, qint64 experimentId, QString* sourceFile = nullptr);
 
 // Table 7 as CSV (header, rows, change rows).
 QString statisticsCsv(const ComparisonData& data);

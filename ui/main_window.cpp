@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDate>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QInputDialog>
@@ -38,6 +39,7 @@
 
 #include "db/comparison_store.h"
 #include "db/default_project.h"
+#include "db/experiment_store.h"
 #include "db/measured_import.h"
 #include "db/project_items.h"
 #include "db/study_store.h"
@@ -46,6 +48,7 @@
 #include "ui/acceleration_chart.h"
 #include "ui/analysis_panel.h"
 #include "ui/comparison_view.h"
+#include "ui/experiment_form.h"
 #include "ui/import_dialog.h"
 #include "ui/run_panel.h"
 #include "ui/study_form.h"
@@ -56,8 +59,8 @@
 #include "ui/recent_projects.h"
 #include "ui/reference_curves.h"
 #include "ui/report/report.h"
-#include "ui/shell_surface.h"
 #include "ui/vtk_view.h"
+#include "ui/wear_panel.h"
 
 namespace jw::ui {
 
@@ -83,13 +86,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   comparison_ = new ComparisonView;
   comparison_->setObjectName(QStringLiteral("comparisonView"));
-  shellView_ = new VtkView;
-  shellView_->setObjectName(QStringLiteral("shellView"));
+  wearPanel_ = new WearPanel;
+  wearPanel_->setObjectName(QStringLiteral("wearPanel"));
+  shellView_ = wearPanel_->view();
   splitter_ = new QSplitter(Qt::Horizontal);
   splitter_->setObjectName(QStringLiteral("centralSplitter"));
   splitter_->setChildrenCollapsible(false);
   splitter_->addWidget(comparison_);
-  splitter_->addWidget(shellView_);
+  splitter_->addWidget(wearPanel_);
   splitter_->setStretchFactor(0, 3);
   splitter_->setStretchFactor(1, 2);
   sweepView_ = new SweepView;
@@ -133,6 +137,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   formDock->setWidget(studyForm_);
   addDockWidget(Qt::LeftDockWidgetArea, formDock);
   tabifyDockWidget(treeDock, formDock);
+  experimentForm_ = new ExperimentForm;
+  experimentForm_->setObjectName(QStringLiteral("experimentForm"));
+  experimentDock_ = new QDockWidget(tr("Experiment"), this);
+  experimentDock_->setObjectName(QStringLiteral("experimentDock"));
+  experimentDock_->setWidget(experimentForm_);
+  addDockWidget(Qt::LeftDockWidgetArea, experimentDock_);
+  tabifyDockWidget(formDock, experimentDock_);
+  connect(experimentForm_, &ExperimentForm::experimentChanged, this, [this] { refreshTree(); });
   treeDock->raise();
   connect(studyForm_, &StudyForm::storeRequested, this, [this](const QString& name, const QByteArray& json) {
     if (!session_) return;
@@ -196,6 +208,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                                                             : idx.data(Qt::ToolTipRole).toString(),
                              8000);
     const int kind = idx.data(ProjectTreeModel::KindRole).toInt();
+    if (session_ && kind == ProjectTreeModel::ExperimentKind) {
+      experimentForm_->setExperiment(&session_->project(), idx.data(ProjectTreeModel::IdRole).toLongLong());
+      return;
+    }
     if (session_ && kind == ProjectTreeModel::SweepKind) {
       showSweep(idx.data(ProjectTreeModel::IdRole).toLongLong());
       return;
@@ -244,6 +260,8 @@ void MainWindow::buildMenus() {
   QAction* importAct = file->addAction(tr("&Import Measured Data…"), this, [this] { importDialog(); });
   importAct->setObjectName(QStringLiteral("importAction"));
   importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  QAction* newExperimentAct = file->addAction(tr("New E&xperiment…"), this, [this] { newExperiment(); });
+  newExperimentAct->setObjectName(QStringLiteral("newExperimentAction"));
   QAction* reportAct = file->addAction(tr("&Export Report…"), this, [this] { exportReportDialog(); });
   reportAct->setObjectName(QStringLiteral("exportReportAction"));
   reportAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -321,6 +339,7 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
     if (error) *error = why;
     return false;
   }
+  experimentForm_->setExperiment(nullptr, 0);  // it points into the session being replaced
   session_ = std::move(next);
   queue_->setProjectPath(session_->path());
   addRecentProject(session_->path());
@@ -459,7 +478,7 @@ void MainWindow::refreshComparison() {
     comparison_->setData(data, tr("%1, %2 r/min").arg(studyName).arg(data.crankSpeed_rpm, 0, 'g', 4));
     comparison_->analysisPanel()->setComparison(session_->path(), currentComparisonId_);
     for (const QString& n : data.notes) log_->append(n);
-    showWearMap(data);
+    wearPanel_->showComparison(data);
     ++comparisonsShown_;
     emit comparisonShown();
   });
@@ -544,29 +563,6 @@ bool MainWindow::waitForComparison(int timeout_ms) {
   return comparisonPending_ == 0;
 }
 
-void MainWindow::showWearMap(const ComparisonData& data) {
-  const double radius_m = data.shellRadius_m;
-  const QString key = QStringLiteral("%1|%2|%3").arg(data.wearMapSource).arg(data.wearMaps.size()).arg(radius_m);
-  if (key == wearKey_) return;
-  wearKey_ = key;
-  if (!data.wearMaps.empty()) {
-    const auto& map = data.wearMaps.front();
-    shellView_->setSurface(makeWearMapSurface(map, radius_m), kWearScalarName, tr("wear depth [µm]"));
-    shellView_->setCaption(tr("Wear map \"%1\" (%2) of %3\n%4 x %5 grid on the shell, inner radius %6 mm")
-                               .arg(QString::fromStdString(map.name), QString::fromStdString(map.surface),
-                                    data.wearMapSource)
-                               .arg(map.rows)
-                               .arg(map.columns)
-                               .arg(radius_m * 1e3, 0, 'f', 2));
-    return;
-  }
-  shellView_->setSurface(makeShellSurface(radius_m), kPlaceholderScalarName, tr("z [µm]"));
-  shellView_->setCaption(tr("Socket shell of joint C, inner radius %1 mm\n"
-                            "PLACEHOLDER colouring: shell z coordinate in µm, not wear\n"
-                            "(no stored wear map for the runs shown)")
-                             .arg(radius_m * 1e3, 0, 'f', 2));
-}
-
 int MainWindow::runScheme(qint64 studyId, const QString& schemeKey, int cycles) {
   if (!session_) return -1;
   try {
@@ -576,6 +572,20 @@ int MainWindow::runScheme(qint64 studyId, const QString& schemeKey, int cycles) 
     return queue_->enqueueScheme(studyId, schemeKey, name, cycles);
   } catch (const std::exception& e) {
     log_->append(tr("Cannot queue scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
+                 LogPanel::Level::Error);
+    return -1;
+  }
+}
+
+int MainWindow::predictWear(qint64 studyId, const QString& schemeKey, double hours) {
+  if (!session_) return -1;
+  try {
+    QString name = tr("scheme %1").arg(schemeKey);
+    for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
+      if (s.key == schemeKey) name = s.name;
+    return queue_->enqueueScheme(studyId, schemeKey, tr("%1 + wear %2 h").arg(name).arg(hours), 0, hours);
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot queue the wear prediction of scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
                  LogPanel::Level::Error);
     return -1;
   }
@@ -696,6 +706,24 @@ bool MainWindow::openComparison(qint64 id) {
   }
 }
 
+qint64 MainWindow::newExperiment(const QString& name) {
+  if (!session_) return 0;
+  try {
+    jw::db::ExperimentInfo setup;
+    setup.name = name.isEmpty() ? tr("New experiment") : name;
+    setup.date = QDate::currentDate().toString(Qt::ISODate);
+    const qint64 id = jw::db::addExperiment(session_->project(), setup);
+    refreshTree();
+    experimentForm_->setExperiment(&session_->project(), id);
+    experimentDock_->raise();
+    log_->append(tr("Created experiment %1: fill in its setup, then import its files").arg(id));
+    return id;
+  } catch (const std::exception& e) {
+    log_->append(tr("Cannot create the experiment: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
+    return 0;
+  }
+}
+
 bool MainWindow::exportReport(qint64 comparisonId, const QString& pdfPath, const QString& htmlPath, QString* error) {
   if (!session_ || comparisonId <= 0) {
     if (error) *error = tr("no stored comparison to export: save or open a comparison first");
@@ -809,6 +837,12 @@ void MainWindow::treeContextMenu(const QPoint& pos) {
     const qint64 studyId = idx.parent().data(ProjectTreeModel::IdRole).toLongLong();
     const QString key = idx.data(ProjectTreeModel::IdRole).toString();
     menu.addAction(tr("Run scheme"), this, [this, studyId, key] { runScheme(studyId, key); });
+    menu.addAction(tr("Predict wear…"), this, [this, studyId, key] {
+      bool ok = false;
+      const double h = QInputDialog::getDouble(this, tr("Predict Wear"), tr("Running time at the driver's speed [h]:"),
+                                               7.5, 0.01, 1000.0, 2, &ok);
+      if (ok) predictWear(studyId, key, h);
+    });
     menu.addAction(tr("Duplicate as new study"), this, [this, studyId, key] { duplicateSchemeAsStudy(studyId, key); });
     menu.addAction(tr("Run all schemes"), this, [this, studyId] { runAllSchemes(studyId); });
   } else if (kind == ProjectTreeModel::StudyKind) {

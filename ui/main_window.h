@@ -11,6 +11,7 @@
 #include "ui/run_queue.h"
 
 class QLabel;
+class QDockWidget;
 class QMenu;
 class QSplitter;
 class QTabWidget;
@@ -21,6 +22,7 @@ namespace jw::ui {
 
 class AccelerationChart;
 class ComparisonView;
+class ExperimentForm;
 class LogPanel;
 class ProjectSession;
 class ProjectTreeModel;
@@ -28,6 +30,7 @@ class RunPanel;
 class StudyForm;
 class SweepView;
 class VtkView;
+class WearPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -49,6 +52,8 @@ class MainWindow : public QMainWindow {
   // off the GUI thread); returns the run queue row, -1 and a log line on failure.
   // `cycles` > 0 overrides the study's recorded cycles.
   int runScheme(qint64 studyId, const QString& schemeKey, int cycles = 0);
+  // Queues the scheme with a wear prediction over `hours` (the wear map is stored with the run).
+  int predictWear(qint64 studyId, const QString& schemeKey, double hours = 7.5);
   std::vector<int> runAllSchemes(qint64 studyId = 0, int cycles = 0);  // 0: the first study
 
   // What the comparison view shows; refreshComparison() re-reads it from the project.
@@ -62,6 +67,9 @@ class MainWindow : public QMainWindow {
   bool openComparison(qint64 comparisonId);
   // The stored comparison last opened or saved (0: none); File > Export report exports it.
   qint64 currentComparisonId() const { return currentComparisonId_; }
+  // Creates an empty experiment (today's date) and opens it in the Experiment form; 0 on failure.
+  qint64 newExperiment(const QString& name = {});
+  ExperimentForm* experimentForm() const { return experimentForm_; }
   // Exports a stored comparison as a report (no dialogs; PDF/HTML/CSV as the options say).
   // False and `error` on failure; nothing partial is left behind (see jw::report).
   bool exportReport(qint64 comparisonId, const QString& pdfPath, const QString& htmlPath = {},
@@ -73,6 +81,7 @@ class MainWindow : public QMainWindow {
   AccelerationChart* accelerationChart() const;
   ComparisonView* comparisonView() const { return comparison_; }
   VtkView* shellView() const { return shellView_; }
+  WearPanel* wearPanel() const { return wearPanel_; }
   QTreeView* projectTree() const { return tree_; }
   LogPanel* logPanel() const { return log_; }
   RunQueue* runQueue() const { return queue_; }
@@ -111,7 +120,6 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void rebuildRecentMenu();
   void showProject();
-  void showWearMap(const ComparisonData& data);
   void treeContextMenu(const QPoint& pos);
   void onTreeItemChanged(QStandardItem* item);
   void pollLive();
@@ -129,17 +137,19 @@ class MainWindow : public QMainWindow {
   SweepView* sweepView_ = nullptr;
   int sweepTicket_ = 0;
   ComparisonView* comparison_ = nullptr;
-  VtkView* shellView_ = nullptr;
+  VtkView* shellView_ = nullptr;  // inside wearPanel_
+  WearPanel* wearPanel_ = nullptr;
   LogPanel* log_ = nullptr;
   RunQueue* queue_ = nullptr;
   RunPanel* runPanel_ = nullptr;
   StudyForm* studyForm_ = nullptr;
+  ExperimentForm* experimentForm_ = nullptr;
+  QDockWidget* experimentDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* projectLabel_ = nullptr;
   ComparisonSelection selection_;
   bool autoRun_ = true;
   bool fillingTree_ = false;
-  QString wearKey_;
   QThreadPool comparisonPool_;
   int comparisonTicket_ = 0;
   int comparisonsShown_ = 0;

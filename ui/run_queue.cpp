@@ -126,7 +126,7 @@ int RunQueue::enqueue(qint64 simulationId, const QString& name, const QString& s
   return row;
 }
 
-int RunQueue::enqueueScheme(qint64 studyId, const QString& schemeKey, const QString& name, int cycles) {
+int RunQueue::enqueueScheme(qint64 studyId, const QString& schemeKey, const QString& name, int cycles, double wearHours) {
   RunJob j;
   j.name = name;
   j.schemeKey = schemeKey;
@@ -152,11 +152,12 @@ int RunQueue::enqueueScheme(qint64 studyId, const QString& schemeKey, const QStr
   });
   auto shared = jobs_.back().shared;
   const QString path = path_;
-  storeWatcher->setFuture(QtConcurrent::run(&storePool_, [path, studyId, schemeKey, cycles, shared]() -> QString {
+  storeWatcher->setFuture(QtConcurrent::run(&storePool_, [path, studyId, schemeKey, cycles, wearHours, shared]() -> QString {
     try {
       auto project = db::Project::open(path);
       db::RunOverrides o;
       o.cycles = cycles;
+      o.wear_hours = wearHours;
       shared->simulationId = db::queueScheme(*project, studyId, schemeKey, o);
       return {};
     } catch (const std::exception& e) {

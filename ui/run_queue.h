@@ -70,7 +70,8 @@ class RunQueue : public QObject {
   // Stores a "queued" simulation of a scheme off the GUI thread (db::queueScheme on a
   // one-thread store pool with its own connection), then runs it. Returns the row; the
   // job's simulationId is 0 until the row is stored.
-  int enqueueScheme(qint64 studyId, const QString& schemeKey, const QString& name, int cycles = 0);
+  // wearHours > 0: the run also predicts the shell's wear over that many hours and stores its wear map.
+  int enqueueScheme(qint64 studyId, const QString& schemeKey, const QString& name, int cycles = 0, double wearHours = 0.0);
   void cancel(int row);
   void cancelAll();
   // Drops finished jobs from the list.

@@ -3,7 +3,10 @@
 // to the project and undone/redone through the QUndoStack; a refused value stays
 // out with the reason at its field; an imported date in another format does not
 // block editing another field.
+#include <QAction>
 #include <QApplication>
+#include <QDate>
+#include <QStandardPaths>
 #include <QLineEdit>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -16,6 +19,8 @@
 #include "db/project_items.h"
 #include "db/study_store.h"
 #include "ui/experiment_form.h"
+#include "ui/gl_format.h"
+#include "ui/main_window.h"
 
 class TestExperimentForm : public QObject {
   Q_OBJECT
@@ -25,9 +30,11 @@ class TestExperimentForm : public QObject {
   void editsAreStoredAndUndoable();
   void refusedValueStaysOutWithReason();
   void importedDateDoesNotBlockOtherEdits();
+  void workbenchCreatesAndEditsAnExperiment();
 
  private:
   QTemporaryDir dir_;
+  QString path_;
   std::unique_ptr<jw::db::Project> p_;
   qint64 id_ = 0;
   jw::db::ExperimentInfo stored() { return jw::db::loadExperiment(*p_, id_); }
@@ -35,7 +42,8 @@ class TestExperimentForm : public QObject {
 
 void TestExperimentForm::initTestCase() {
   QVERIFY(dir_.isValid());
-  p_ = jw::db::Project::open(dir_.filePath("setup.jwdb"));
+  path_ = dir_.filePath("setup.jwdb");
+  p_ = jw::db::Project::open(path_);
   jw::db::addStudy(*p_, "reference", jw::db::referenceStudyJson());  // schemes 0-3
 }
 
@@ -134,7 +142,30 @@ void TestExperimentForm::importedDateDoesNotBlockOtherEdits() {
   QVERIFY_THROWS_EXCEPTION(jw::db::DbError, jw::db::updateExperimentSetup(*p_, missing));
 }
 
+void TestExperimentForm::workbenchCreatesAndEditsAnExperiment() {
+  QStandardPaths::setTestModeEnabled(true);
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(dir_.filePath("workbench.jwdb"), true));
+  QVERIFY(w.findChild<QAction*>("newExperimentAction"));
+  const qint64 id = w.newExperiment("Bench run, December");
+  QVERIFY(id > 0);
+  QCOMPARE(w.experimentForm()->experimentId(), id);
+  QVERIFY(w.experimentForm()->editField("operator", "B. Tester"));
+  auto p = jw::db::Project::open(dir_.filePath("workbench.jwdb"));
+  const auto e = jw::db::loadExperiment(*p, id);
+  QCOMPARE(e.name, QString("Bench run, December"));
+  QCOMPARE(e.operator_name, QString("B. Tester"));
+  QCOMPARE(e.date, QDate::currentDate().toString(Qt::ISODate));
+  // Opening another project clears the form (it must not point into the closed one).
+  QVERIFY(w.openProject(path_, false));
+  QCOMPARE(w.experimentForm()->experimentId(), qint64(0));
+}
+
 int main(int argc, char** argv) {
+  jw::ui::setDefaultSurfaceFormat();
+  QCoreApplication::setOrganizationName("JointWearTest");
+  QCoreApplication::setApplicationName("ui_test_experiment_form");
   QApplication app(argc, argv);
   TestExperimentForm t;
   return QTest::qExec(&t, argc, argv);

@@ -34,6 +34,7 @@
 #include "db/project_items.h"
 #include "db/simulation_store.h"
 #include "image_checks.h"
+#include "ui/comparison_data.h"
 #include "ui/report/report.h"
 #include "ui/report/report_data.h"
 #include "ui/report/wear_render.h"
@@ -325,7 +326,7 @@ void TestReport::csvNumbersEqualTheDatabase() {
                                       QStringLiteral("simulation_%1_max_depth[m]").arg(sim2_)}));
   const auto maps = db::loadWearMaps(*project_, sim2_);
   QCOMPARE(maps.size(), std::size_t(1));
-  const auto predicted = report::quadrantMaxDepth_m(maps[0]);
+  const auto predicted = ui::quadrantMaxDepth_m(maps[0]);
   const double measuredDepth[] = {7.3e-6, 6.8e-6, 1.1e-6, 0.9e-6};
   for (int k = 0; k < 4; ++k) {
     QVERIFY(std::abs(quad[k + 1][3].toDouble() - measuredDepth[k]) < 1e-18);

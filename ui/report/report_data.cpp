@@ -96,26 +96,6 @@ std::vector<Parameter> flattenStudy(const QByteArray& studyJson) {
   return out;
 }
 
-std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& m) {
-  std::array<double, 4> q{0, 0, 0, 0};
-  if (m.rows < 2 || m.columns < 1 || m.depth_m.size() != static_cast<size_t>(m.rows) * m.columns) {
-    q.fill(NAN);
-    return q;
-  }
-  for (int r = 0; r < m.rows; ++r) {
-    const double th = std::numbers::pi * r / (m.rows - 1);
-    for (int c = 0; c < m.columns; ++c) {
-      const double ph = 2.0 * std::numbers::pi * c / m.columns;
-      const double y = std::sin(th) * std::sin(ph), z = std::cos(th);
-      double psi = std::atan2(z, y) * 180.0 / std::numbers::pi;
-      if (psi < 0) psi += 360.0;
-      const int k = std::clamp(static_cast<int>(psi / 90.0), 0, 3);
-      q[k] = std::max(q[k], m.depth_m[static_cast<size_t>(r) * m.columns + c]);
-    }
-  }
-  return q;
-}
-
 ReportData gatherReport(db::Project& p, qint64 comparisonId) {
   ReportData out;
   out.comparisonId = comparisonId;
@@ -146,7 +126,7 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     s.wearMaps = db::loadWearMaps(p, id);
     for (const auto& m : s.wearMaps)
       if (m.surface == "socket") {
-        s.quadrantMax_m = quadrantMaxDepth_m(m);
+        s.quadrantMax_m = ui::quadrantMaxDepth_m(m);
         break;
       }
     out.simulations.push_back(std::move(s));
@@ -193,23 +173,7 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     m.info = db::loadExperiment(p, experimentId);
     m.trials = db::listTrials(p, experimentId);
     m.wear = db::listWearMeasurements(p, experimentId);
-    {
-      QSqlQuery q(p.db());
-      q.prepare(QStringLiteral("SELECT data_json FROM wear_measurements WHERE experiment_id = ? AND kind = 'regions' "
-                               "ORDER BY id"));
-      q.addBindValue(experimentId);
-      if (q.exec())
-        while (q.next()) {
-          const QJsonArray regions = QJsonDocument::fromJson(q.value(0).toString().toUtf8()).object()["regions"].toArray();
-          for (const QJsonValue& r : regions) {
-            const QJsonObject o = r.toObject();
-            for (int k = 0; k < 4; ++k)
-              if (std::abs(o["from_deg"].toDouble() - 90.0 * k) < 1e-6 &&
-                  std::abs(o["to_deg"].toDouble() - 90.0 * (k + 1)) < 1e-6)
-                m.quadrantMax_m[k] = o["max_depth_m"].toDouble();
-          }
-        }
-    }
+    m.quadrantMax_m = ui::measuredQuadrantDepths_m(p, experimentId);
     for (const auto& w : m.wear)
       if (!(m.maxDepth_m >= w.max_depth_m)) m.maxDepth_m = w.max_depth_m;
     if (measuredCurve) {

@@ -89,9 +89,5 @@ struct ReportData {
 // Throws db::DbError if the comparison does not exist.
 ReportData gatherReport(db::Project& project, qint64 comparisonId);
 
-// Maximum depth per quadrant of the shell around its x axis (azimuth atan2(z, y)
-// from +y towards +z: [0,90), [90,180), [180,270), [270,360) degrees) of a map
-// stored on the polar/azimuth grid about the socket's z axis.
-std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
 
 }  // namespace jw::report

@@ -1,0 +1,186 @@
+// Wear predictions in the workbench and the wear-map panel: a run queued with a
+// wear prediction stores the socket's wear map with its dynamics (the same map
+// core's wear loop gives when run here directly); the panel shows the uncoated
+// and coated shells side by side on one colour scale with the rig's measured
+// quadrant depths as markers, and the quadrant table reads the database's
+// numbers; a scheme's "Predict wear" runs on the run queue's worker thread.
+#include <QApplication>
+#include <QDir>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <fstream>
+
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include "core/study/study.h"
+#include "core/wear/wear_prediction.h"
+#include "db/default_project.h"
+#include "db/measured_import.h"
+#include "db/project.h"
+#include "db/project_items.h"
+#include "db/study_store.h"
+#include "image_checks.h"
+#include "ui/comparison_data.h"
+#include "ui/gl_format.h"
+#include "ui/main_window.h"
+#include "ui/project_session.h"
+#include "ui/run_queue.h"
+#include "ui/shell_surface.h"
+#include "ui/vtk_view.h"
+#include "ui/wear_panel.h"
+
+using namespace jw;
+
+namespace {
+constexpr double kHours = 0.02;  // 72 crank cycles at 60 r/min: seconds of engine time
+}
+
+class TestWearPanel : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void wearRunStoresTheMapCoreComputes();
+  void panelShowsBothShellsOnOneScaleWithMeasuredMarkers();
+  void predictWearRunsOnTheQueue();
+
+ private:
+  QTemporaryDir dir_;
+  QString path_;
+  std::unique_ptr<db::Project> p_;
+  qint64 study_ = 0, sim2_ = 0, sim3_ = 0, experiment_ = 0;
+  const std::array<double, 4> measured_m_{7.0e-6, NAN, 1.1e-6, 0.9e-6};  // quadrant 90-180 not measured
+};
+
+void TestWearPanel::initTestCase() {
+  QVERIFY(dir_.isValid());
+  QDir().mkpath("screenshots");
+  path_ = dir_.filePath("wear.jwdb");
+  p_ = db::Project::open(path_);
+  study_ = db::addStudy(*p_, "reference", db::referenceStudyJson());
+  db::RunOverrides o;
+  o.cycles = 1;
+  o.wear_hours = kHours;
+  sim2_ = db::queueScheme(*p_, study_, "2", o);
+  QVERIFY(db::executeSimulation(*p_, sim2_).status == db::SimulationStatus::Done);
+  sim3_ = db::queueScheme(*p_, study_, "3", o);
+  QVERIFY(db::executeSimulation(*p_, sim3_).status == db::SimulationStatus::Done);
+  const QString wear = dir_.filePath("rig_wear.csv");
+  std::ofstream(wear.toStdString()) << "# rig: RSSP-1\n# scheme: 2\nregion_deg_from,region_deg_to,max_depth[mm]\n"
+                                       "0,90,0.0070\n180,270,0.0011\n270,360,0.0009\n";
+  const auto rep = db::importMeasuredFiles(*p_, {wear});
+  QCOMPARE(rep.experiment_ids.size(), size_t(1));
+  experiment_ = rep.experiment_ids[0];
+}
+
+void TestWearPanel::wearRunStoresTheMapCoreComputes() {
+  const db::SimulationInfo info = db::loadSimulation(*p_, sim2_);
+  QVERIFY2(info.name.contains("wear"), qPrintable(info.name));
+  QVERIFY(!db::loadSimulationChannels(*p_, sim2_).empty());  // the dynamics are stored too
+  const auto maps = db::loadWearMaps(*p_, sim2_);
+  QCOMPARE(maps.size(), size_t(1));
+  QCOMPARE(QString::fromStdString(maps[0].surface), QString("socket"));
+  // Core's wear loop run here on the same study gives the same shell (deterministic).
+  const study::Study st = study::buildStudy(study::parseStudyJson(info.study_json.toStdString()), std::nullopt);
+  wear::WearOptions wo;
+  wo.hours = kHours;
+  const wear::WearResult w = wear::predictWear(st, wo);
+  QVERIFY(w.max_depth_m > 0);
+  const auto expected = wear::toWearMap(w.mesh, 181, 360);
+  QCOMPARE(maps[0].rows, expected.rows);
+  QCOMPARE(maps[0].depth_m.size(), expected.depth_m.size());
+  double worst = 0, peak = 0;
+  for (size_t i = 0; i < expected.depth_m.size(); ++i) {
+    worst = std::max(worst, std::abs(maps[0].depth_m[i] - expected.depth_m[i]));
+    peak = std::max(peak, maps[0].depth_m[i]);
+  }
+  QVERIFY2(worst <= 1e-12 * std::max(1.0, peak * 1e6), qPrintable(QString::number(worst)));
+  // The map's quadrant maxima against the mesh's own maxima over its nodes: the 1-degree
+  // grid interpolates between nodes, so it never exceeds them, and it finds at least 85 %
+  // of a worn quadrant's peak (the track after 72 cycles is narrow).
+  const auto q = ui::quadrantMaxDepth_m(maps[0]);
+  for (int k = 0; k < 4; ++k) {
+    const QString msg = QString("quadrant %1: %2 vs %3").arg(k).arg(q[k]).arg(w.quadrant_max_depth_m[k]);
+    QVERIFY2(q[k] <= w.quadrant_max_depth_m[k] * (1 + 1e-9) + 1e-18, qPrintable(msg));
+    if (w.quadrant_max_depth_m[k] > 0.01 * w.max_depth_m) QVERIFY2(q[k] >= 0.85 * w.quadrant_max_depth_m[k], qPrintable(msg));
+  }
+}
+
+void TestWearPanel::panelShowsBothShellsOnOneScaleWithMeasuredMarkers() {
+  const ui::ComparisonData d = ui::buildComparison(*p_, {experiment_, {sim2_, sim3_}});
+  QCOMPARE(d.shellMaps.size(), size_t(2));
+  for (int k = 0; k < 4; ++k) {
+    if (std::isnan(measured_m_[k]))
+      QVERIFY(std::isnan(d.measuredQuadrantMax_m[k]));
+    else
+      QVERIFY(std::abs(d.measuredQuadrantMax_m[k] - measured_m_[k]) < 1e-12);
+  }
+  // The scene: both shells and 3 markers per shell; one scalar range spans all of them.
+  std::vector<std::array<double, 3>> centres;
+  auto scene = ui::makeWearComparisonScene(d.shellMaps, d.shellRadius_m, d.measuredQuadrantMax_m, &centres);
+  QCOMPARE(centres.size(), size_t(2));
+  const double gap = std::hypot(centres[1][0] - centres[0][0], centres[1][1] - centres[0][1]);
+  QVERIFY(gap > 2.0 * d.shellRadius_m * 1e3);  // side by side, not overlapping
+  double range[2];
+  scene->GetPointData()->GetArray(ui::kWearScalarName.toUtf8().constData())->GetRange(range, 0);
+  double top_um = 7.0;  // the largest measured depth
+  for (const auto& m : d.shellMaps)
+    for (double v : m.map.depth_m) top_um = std::max(top_um, v * 1e6);
+  QVERIFY(std::abs(range[1] - top_um) < 1e-9);
+  const vtkIdType shellPoints = 2 * 181 * 360;
+  QVERIFY(scene->GetNumberOfPoints() > shellPoints);  // + the markers
+
+  ui::WearPanel panel;
+  panel.resize(900, 700);
+  panel.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&panel));
+  panel.showComparison(d);
+  QCOMPARE(panel.shellsShown(), 2);
+  QTableWidget* t = panel.quadrantTable();
+  QCOMPARE(t->rowCount(), 4);
+  QCOMPARE(t->columnCount(), 4);
+  for (int k = 0; k < 4; ++k) {
+    const QString m = t->item(k, 1)->text();
+    if (std::isnan(measured_m_[k]))
+      QCOMPARE(m, QString("–"));
+    else
+      QVERIFY(std::abs(m.toDouble() - measured_m_[k] * 1e6) < 1e-9);
+    for (int i = 0; i < 2; ++i)
+      QVERIFY(std::abs(t->item(k, 2 + i)->text().toDouble() - d.shellMaps[size_t(i)].quadrantMax_m[k] * 1e6) <=
+              1e-3 * std::max(1e-9, d.shellMaps[size_t(i)].quadrantMax_m[k] * 1e6));
+  }
+  QVERIFY(panel.quadrantCsv().startsWith("quadrant [deg],measured [um],sim "));
+  QTest::qWait(300);
+  const QImage img = panel.view()->grabFramebuffer();
+  QVERIFY(jw::test::imageStats(img).distinctColours > 100);
+  QVERIFY(panel.grab().save("screenshots/wear_panel.png"));
+}
+
+void TestWearPanel::predictWearRunsOnTheQueue() {
+  ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(path_, false));
+  QSignalSpy finished(w.runQueue(), &ui::RunQueue::jobFinished);
+  const int row = w.predictWear(study_, "3", kHours);
+  QVERIFY(row >= 0);
+  QVERIFY(finished.wait(120000));
+  QVERIFY2(w.runQueue()->job(row).state == ui::RunState::Done, qPrintable(w.runQueue()->job(row).message));
+  const qint64 id = w.runQueue()->job(row).simulationId;
+  QCOMPARE(db::loadWearMaps(*p_, id).size(), size_t(1));
+}
+
+int main(int argc, char** argv) {
+  jw::ui::setDefaultSurfaceFormat();
+  QCoreApplication::setOrganizationName("JointWearTest");
+  QCoreApplication::setApplicationName("ui_test_wear_panel");
+  QApplication app(argc, argv);
+  TestWearPanel t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_wear_panel.moc"
