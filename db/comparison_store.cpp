@@ -1,8 +1,11 @@
 #include "db/comparison_store.h"
 
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +14,24 @@
 #include "db/sql_util.h"
 
 namespace jw::db {
+
+QByteArray comparisonStatisticsDocument(const std::vector<signal::StatisticsRow>& rows, const std::string& tableText,
+                                        double fromDeg, double toDeg, int tab) {
+  QJsonArray arr;
+  for (const auto& r : rows)
+    arr.append(QJsonObject{{"scheme", QString::fromStdString(r.scheme)},
+                           {"source", QString::fromStdString(r.source)},
+                           {"max_mps2", r.stats.max_mps2},
+                           {"min_mps2", r.stats.min_mps2},
+                           {"mean_abs_mps2", r.stats.mean_abs_mps2},
+                           {"rms_mps2", r.stats.rms_mps2},
+                           {"msd_from_ideal_m2ps4", std::isfinite(r.stats.msd_from_ideal_m2ps4)
+                                                        ? QJsonValue(r.stats.msd_from_ideal_m2ps4)
+                                                        : QJsonValue()}});
+  const QJsonObject view{{"from_deg", fromDeg}, {"to_deg", toDeg}, {"tab", tab}};
+  const QJsonObject doc{{"rows", arr}, {"table_text", QString::fromStdString(tableText)}, {"view", view}};
+  return QJsonDocument(doc).toJson(QJsonDocument::Compact);
+}
 
 using detail::exec;
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/analysis/explain.h"
+#include "core/signal/accel_statistics.h"
 #include "db/project.h"
 
 namespace jw::db {
@@ -16,6 +17,11 @@ namespace jw::db {
 qint64 addComparison(Project& project, const QString& name, qint64 experiment_id,
                      const std::vector<qint64>& simulation_ids, const QByteArray& statistics_json);
 std::vector<qint64> comparisonSimulations(Project& project, qint64 comparison_id);
+
+// The statistics_json a comparison is stored with: the Table-7 rows, the table as text and
+// the view it was saved in ({"rows": [...], "table_text": ..., "view": {from_deg, to_deg, tab}}).
+QByteArray comparisonStatisticsDocument(const std::vector<signal::StatisticsRow>& rows, const std::string& tableText,
+                                        double fromDeg = 0.0, double toDeg = 360.0, int tab = 0);
 
 struct ComparisonInfo {
   qint64 id = 0, experiment_id = 0;

@@ -141,22 +141,7 @@ QByteArray comparisonStatisticsJson(Project& project, qint64 experiment_id, cons
   std::vector<std::pair<std::size_t, std::size_t>> changes;
   for (std::size_t i = firstSim; i + 1 < rows.size(); ++i)
     if (rows[i].scheme != "0" && rows[i].scheme != rows[i + 1].scheme) changes.push_back({i, i + 1});
-  QJsonArray arr;
-  for (const auto& r : rows)
-    arr.append(QJsonObject{{"scheme", QString::fromStdString(r.scheme)},
-                           {"source", QString::fromStdString(r.source)},
-                           {"max_mps2", r.stats.max_mps2},
-                           {"min_mps2", r.stats.min_mps2},
-                           {"mean_abs_mps2", r.stats.mean_abs_mps2},
-                           {"rms_mps2", r.stats.rms_mps2},
-                           {"msd_from_ideal_m2ps4", std::isfinite(r.stats.msd_from_ideal_m2ps4)
-                                                        ? QJsonValue(r.stats.msd_from_ideal_m2ps4)
-                                                        : QJsonValue()}});
-  const QJsonObject view{{"from_deg", 0.0}, {"to_deg", 360.0}, {"tab", 0}};
-  const QJsonObject doc{{"rows", arr},
-                        {"table_text", rows.empty() ? QString() : QString::fromStdString(signal::formatStatisticsTable(rows, changes))},
-                        {"view", view}};
-  return QJsonDocument(doc).toJson(QJsonDocument::Compact);
+  return comparisonStatisticsDocument(rows, rows.empty() ? std::string() : signal::formatStatisticsTable(rows, changes));
 }
 
 std::vector<qint64> addDemoComparisons(Project& project, const std::vector<qint64>& experiment_ids,

@@ -655,24 +655,13 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
 qint64 MainWindow::saveComparison(const QString& name) {
   if (!session_) return 0;
   const ComparisonData& d = comparison_->data();
-  QJsonArray rows;
-  for (const auto& r : d.rows)
-    rows.append(QJsonObject{{"scheme", QString::fromStdString(r.scheme)},
-                            {"source", QString::fromStdString(r.source)},
-                            {"max_mps2", r.stats.max_mps2},
-                            {"min_mps2", r.stats.min_mps2},
-                            {"mean_abs_mps2", r.stats.mean_abs_mps2},
-                            {"rms_mps2", r.stats.rms_mps2},
-                            {"msd_from_ideal_m2ps4", std::isfinite(r.stats.msd_from_ideal_m2ps4)
-                                                         ? QJsonValue(r.stats.msd_from_ideal_m2ps4)
-                                                         : QJsonValue()}});
-  const QJsonObject view{{"from_deg", accelerationChart()->visibleFrom_deg()},
-                         {"to_deg", accelerationChart()->visibleTo_deg()},
-                         {"tab", comparison_->tabs()->currentIndex()}};
-  const QJsonObject doc{{"rows", rows}, {"table_text", d.tableText}, {"view", view}};
+  const QByteArray doc = jw::db::comparisonStatisticsDocument(d.rows, d.tableText.toStdString(),
+                                                              accelerationChart()->visibleFrom_deg(),
+                                                              accelerationChart()->visibleTo_deg(),
+                                                              comparison_->tabs()->currentIndex());
   try {
-    const qint64 id = jw::db::addComparison(session_->project(), name, selection_.experimentId, selection_.simulationIds,
-                                            QJsonDocument(doc).toJson(QJsonDocument::Compact));
+    const qint64 id =
+        jw::db::addComparison(session_->project(), name, selection_.experimentId, selection_.simulationIds, doc);
     log_->append(tr("Saved comparison %1 \"%2\"").arg(id).arg(name));
     currentComparisonId_ = id;
     refreshTree();
