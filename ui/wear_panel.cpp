@@ -1,5 +1,6 @@
 #include "ui/wear_panel.h"
 
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -102,10 +103,7 @@ WearPanel::WearPanel(QWidget* parent) : QWidget(parent) {
   table_->verticalHeader()->setVisible(false);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  // Header + four quadrant rows, always visible.
-  table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() + 4 * table_->verticalHeader()->defaultSectionSize() + 6);
-  note_ = new QLabel;
-  note_->setWordWrap(true);
+  note_ = new QLabel;  // one line; the details are in its tooltip
   auto* bottom = new QWidget;
   auto* bl = new QVBoxLayout(bottom);
   bl->setContentsMargins(4, 0, 4, 0);
@@ -176,9 +174,16 @@ void WearPanel::fillTable(const ComparisonData& data) {
     for (int i = 0; i < maps; ++i)
       table_->setItem(q, 2 + i, new QTableWidgetItem(um(data.shellMaps[static_cast<size_t>(i)].quadrantMax_m[q])));
   }
-  note_->setText(tr("Maximum wear depth per quadrant of the shell (azimuth about the socket x axis from +y towards +z)%1.")
-                     .arg(data.measuredWearSource.isEmpty() ? tr("; no measured wear in the comparison")
-                                                            : tr("; measured: %1").arg(data.measuredWearSource)));
+  // Header and the four quadrant rows always in full (no scrolling for four rows).
+  table_->resizeRowsToContents();
+  int h = table_->horizontalHeader()->sizeHint().height() + 2 * table_->frameWidth();
+  for (int q = 0; q < 4; ++q) h += table_->rowHeight(q);
+  table_->setFixedHeight(h);
+  note_->setText(data.measuredWearSource.isEmpty() ? tr("Maximum depth per quadrant; no measured wear in the comparison")
+                                                   : tr("Maximum depth per quadrant; measured: %1")
+                                                         .arg(QFileInfo(data.measuredWearSource).fileName()));
+  note_->setToolTip(tr("Quadrants by azimuth about the socket x axis, from +y towards +z. Measured: %1")
+                        .arg(data.measuredWearSource.isEmpty() ? tr("none") : data.measuredWearSource));
 }
 
 QString WearPanel::quadrantCsv() const {
