@@ -17,12 +17,17 @@ class SetSetupCommand : public QUndoCommand {
  public:
   SetSetupCommand(ExperimentForm* form, db::ExperimentInfo before, db::ExperimentInfo after, const QString& text)
       : QUndoCommand(text), form_(form), before_(std::move(before)), after_(std::move(after)) {}
-  void redo() override { form_->store(after_, nullptr); }
+  // The first redo() is the push: commit() has already stored the value (and reported a failure).
+  void redo() override {
+    if (pushed_) form_->store(after_, nullptr);
+    pushed_ = true;
+  }
   void undo() override { form_->store(before_, nullptr); }
 
  private:
   ExperimentForm* form_;
   db::ExperimentInfo before_, after_;
+  bool pushed_ = false;
 };
 
 namespace {
@@ -152,7 +157,6 @@ bool ExperimentForm::commit(const QString& field, const QString& text) {
     row.edit->setText(member(info_, field));
     return false;
   }
-  // store() already wrote it: the command's first redo() writes the same values again (harmless).
   undo_->push(new SetSetupCommand(this, before, candidate, tr("Set %1").arg(field)));
   return true;
 }

@@ -564,28 +564,23 @@ bool MainWindow::waitForComparison(int timeout_ms) {
 }
 
 int MainWindow::runScheme(qint64 studyId, const QString& schemeKey, int cycles) {
-  if (!session_) return -1;
-  try {
-    QString name = tr("scheme %1").arg(schemeKey);
-    for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
-      if (s.key == schemeKey) name = s.name;
-    return queue_->enqueueScheme(studyId, schemeKey, name, cycles);
-  } catch (const std::exception& e) {
-    log_->append(tr("Cannot queue scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
-                 LogPanel::Level::Error);
-    return -1;
-  }
+  return enqueue(studyId, schemeKey, cycles, 0.0);
 }
 
 int MainWindow::predictWear(qint64 studyId, const QString& schemeKey, double hours) {
+  return enqueue(studyId, schemeKey, 0, hours);
+}
+
+int MainWindow::enqueue(qint64 studyId, const QString& schemeKey, int cycles, double wearHours) {
   if (!session_) return -1;
   try {
     QString name = tr("scheme %1").arg(schemeKey);
     for (const auto& s : jw::db::listSchemes(session_->project(), studyId))
       if (s.key == schemeKey) name = s.name;
-    return queue_->enqueueScheme(studyId, schemeKey, tr("%1 + wear %2 h").arg(name).arg(hours), 0, hours);
+    if (wearHours > 0) name = tr("%1 + wear %2 h").arg(name).arg(wearHours);
+    return queue_->enqueueScheme(studyId, schemeKey, name, cycles, wearHours);
   } catch (const std::exception& e) {
-    log_->append(tr("Cannot queue the wear prediction of scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
+    log_->append(tr("Cannot queue scheme %1: %2").arg(schemeKey, QString::fromStdString(e.what())),
                  LogPanel::Level::Error);
     return -1;
   }

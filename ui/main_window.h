@@ -118,6 +118,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  int enqueue(qint64 studyId, const QString& schemeKey, int cycles, double wearHours);  // runScheme, predictWear
   void rebuildRecentMenu();
   void showProject();
   void treeContextMenu(const QPoint& pos);

@@ -173,7 +173,7 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     m.info = db::loadExperiment(p, experimentId);
     m.trials = db::listTrials(p, experimentId);
     m.wear = db::listWearMeasurements(p, experimentId);
-    m.quadrantMax_m = ui::measuredQuadrantDepths_m(p, experimentId);
+    m.quadrantMax_m = shown.measuredQuadrantMax_m;  // buildComparison read them
     for (const auto& w : m.wear)
       if (!(m.maxDepth_m >= w.max_depth_m)) m.maxDepth_m = w.max_depth_m;
     if (measuredCurve) {
