@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <numbers>
 #include <numeric>
 #include <set>
@@ -293,6 +294,17 @@ class Analysis {
   // variance of a one-revolution prediction from cycle-to-cycle variation of
   // the simulated response (impacts in a clearance joint are not periodic)
   std::vector<double> predVar_;
+  // Bands of crank harmonics whose phase the model cannot predict (the
+  // uncertain parameters and the cycle-to-cycle variation move the content by
+  // more than half its amplitude: the sliding and impacts of a clearance
+  // joint). There the fit compares the band's power per revolution (the
+  // envelope), on a log scale with sigma envSigma_, instead of complex harmonics.
+  std::vector<std::vector<int>> bandKs_;
+  std::vector<char> coherent_;
+  std::vector<double> envSigma_, envNoise_, envMeas_;  // per band: log sigma, noise power per revolution, measured power per revolution
+  // false: an incoherent band too close to the Nyquist frequency to compare (the
+  // resampling of the measurement on the crank angle attenuates it, the simulation not)
+  std::vector<char> envUsed_;
   std::atomic<int> sims_{0};
   std::vector<std::string> notes_;
 
@@ -372,6 +384,11 @@ class Analysis {
     std::vector<double> r;
     r.reserve(N_);
     for (int k = 0; k <= N_ / 2; ++k) {
+      if (!coherent_.empty() && !coherent_[harmonicBand(k)]) {
+        const int b = harmonicBand(k);
+        if (k == bandKs_[b].front() && envUsed_[b]) r.push_back(envelopeResidual(S, b) / envSigma_[b]);
+        continue;
+      }
       const cd R = M_[k] - S[k] * std::polar(1.0, k * d);
       const double w = std::sqrt(w2_[k]);
       if (k == 0 || 2 * k == N_) r.push_back(w * R.real());
@@ -382,6 +399,38 @@ class Analysis {
     }
     return r;
   }
+  // Mean-square content of band b of harmonics S (one revolution).
+  double bandPower(const std::vector<cd>& S, int b) const {
+    double p = 0;
+    for (int k : bandKs_[b]) p += elemFactor(k) * std::norm(S[k]);
+    return p;
+  }
+  // log(measured power per revolution) - log(predicted power + noise).
+  double envelopeResidual(const std::vector<cd>& S, int b) const {
+    return std::log(std::max(envMeas_[b], 1e-30)) - std::log(bandPower(S, b) + envNoise_[b] + 1e-30);
+  }
+  // Cycle-averaged residual in the features the model predicts: complex
+  // harmonics in the coherent bands, the amplitude envelope in the others.
+  double robustMs(const std::vector<cd>& S, double d) const {
+    double ms = 0;
+    for (int k = 0; k <= N_ / 2; ++k)
+      if (coherent_[harmonicBand(k)]) ms += elemFactor(k) * std::norm(M_[k] - S[k] * std::polar(1.0, k * d));
+    for (std::size_t b = 0; b < coherent_.size(); ++b)
+      if (!coherent_[b] && envUsed_[b]) ms += std::pow(std::sqrt(envMeas_[b]) - std::sqrt(bandPower(S, b) + envNoise_[b]), 2);
+    return ms;
+  }
+  // The prediction on the crank-angle grid: the coherent bands as simulated;
+  // an incoherent band scaled by its least-squares gain on the measured cycle
+  // average, in [0, 1] (content of unknown phase is best predicted by little
+  // or none of it: the minimum-error prediction of the samples).
+  std::vector<double> predictionGrid(const std::vector<cd>& S, double d) const;
+  double predictionAt(const std::vector<double>& g, double th) const {
+    const double ph = std::fmod(std::fmod(th, kTwoPi) + kTwoPi, kTwoPi) * N_ / kTwoPi;
+    const int j = static_cast<int>(std::floor(ph)) % N_;
+    const double s = ph - std::floor(ph);
+    return g[j] + s * (g[(j + 1) % N_] - g[j]);
+  }
+
   static double sumsq(const std::vector<double>& r) {
     double s = 0;
     for (double x : r) s += x * x;
@@ -391,9 +440,10 @@ class Analysis {
   // Raw residual of every trial against a synchronous prediction.
   std::vector<std::vector<double>> rawResidual(const Sim& p, double shift) const {
     std::vector<std::vector<double>> out;
+    const auto g = predictionGrid(p.S, shift);
     for (const auto& tr : trials_) {
       std::vector<double> r(tr.a.size());
-      for (std::size_t i = 0; i < r.size(); ++i) r[i] = tr.a[i] - periodicSample(p.th, p.s, tr.th[i] + shift);
+      for (std::size_t i = 0; i < r.size(); ++i) r[i] = tr.a[i] - predictionAt(g, tr.th[i]);
       out.push_back(std::move(r));
     }
     return out;
@@ -406,6 +456,25 @@ class Analysis {
     return n ? s / n : 0.0;
   }
 };
+
+std::vector<double> Analysis::predictionGrid(const std::vector<cd>& S, double d) const {
+  const int K = N_ / 2 + 1;
+  std::vector<cd> X(K);
+  for (int k = 0; k < K && k < static_cast<int>(S.size()); ++k) X[k] = S[k] * std::polar(1.0, k * d);
+  for (std::size_t b = 0; b < coherent_.size(); ++b) {
+    if (coherent_[b]) continue;
+    double num = 0, den = 0;
+    for (int k : bandKs_[b]) num += elemFactor(k) * std::real(M_[k] * std::conj(X[k])), den += elemFactor(k) * std::norm(X[k]);
+    const double g = den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0;
+    for (int k : bandKs_[b]) X[k] *= g;
+  }
+  std::vector<double> out(N_);
+  std::lock_guard<std::mutex> lock(detail::fftwMutex());
+  fftw_plan p = fftw_plan_dft_c2r_1d(N_, reinterpret_cast<fftw_complex*>(X.data()), out.data(), FFTW_ESTIMATE);
+  fftw_execute(p);
+  fftw_destroy_plan(p);
+  return out;
+}
 
 // ---------------------------------------------------------------- fitting
 
@@ -683,6 +752,29 @@ void refine(Fitter& f, FitResult& fr, int maxIter) {
 
 // ---------------------------------------------------------------- spectra
 
+// Amplitude of the part of a simulated response that does not repeat from
+// revolution to revolution, within +-halfWidth of f (an equivalent sinusoid).
+double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth) {
+  if (sim.t.size() < 16 || sim.th.size() != sim.s.size()) return 0.0;
+  const auto cs = signal::resampleOnCrankAngle(sim.th, sim.s, N);
+  if (cs.cycles.size() < 2) return 0.0;
+  const auto mean = signal::averageCycles(cs).mean;
+  if (static_cast<int>(mean.size()) != N) return 0.0;
+  std::vector<double> x(sim.s.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double ph = std::fmod(std::fmod(sim.th[i], kTwoPi) + kTwoPi, kTwoPi) * N / kTwoPi;
+    const int j = static_cast<int>(std::floor(ph)) % N;
+    const double u = ph - std::floor(ph);
+    x[i] = sim.s[i] - (mean[j] + u * (mean[(j + 1) % N] - mean[j]));
+  }
+  const auto X = rfft(x);
+  const double dfs = (x.size() - 1) / (sim.t.back() - sim.t.front()) / x.size();
+  double ms = 0;
+  for (std::size_t j = 1; j < X.size(); ++j)
+    if (std::abs(j * dfs - f) <= std::max(halfWidth, 2 * dfs)) ms += 2.0 * std::norm(X[j]);
+  return std::sqrt(2.0 * ms);
+}
+
 struct Tone {
   double f = 0, amp = 0, ratio = 0;
 };
@@ -784,6 +876,9 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   const int nb = harmonicBand(K - 1) + 1;
   std::vector<double> bandCount(nb, 0.0);
   for (int k = 0; k < K; ++k) bandCount[harmonicBand(k)] += 1;
+  A.bandKs_.assign(nb, {});
+  for (int k = 0; k < K; ++k) A.bandKs_[harmonicBand(k)].push_back(k);
+  std::vector<double> simLogVar(nb, 0.0);  // variance of log band power from one simulated revolution to the next
   // The simulated response's own cycle-to-cycle variation: with a clearance
   // joint the impacts differ from revolution to revolution, and one simulated
   // revolution is one draw of them. Its variance per band weights the fit
@@ -805,6 +900,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
           for (auto& c : Cc) bv[harmonicBand(k)] += std::norm(c[k] - m) / (C - 1);
         }
         for (int k = 0; k < K; ++k) A.predVar_[k] = bv[harmonicBand(k)] / std::max(1.0, bandCount[harmonicBand(k)]);
+        for (int b = 0; b < nb; ++b) {
+          std::vector<double> lp;
+          for (auto& c : Cc) lp.push_back(std::log(A.bandPower(c, b) + 1e-30));
+          double m = 0, v = 0;
+          for (double x : lp) m += x / C;
+          for (double x : lp) v += (x - m) * (x - m) / (C - 1);
+          simLogVar[b] = v;
+        }
       }
     }
   }
@@ -844,7 +947,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   for (const auto& g : Tg)
     for (int k = 0; k < N; ++k) A.Mgrid_[k] += g[k] / nT;
   A.M_ = rfft(A.Mgrid_);
-  std::vector<double> bandNoise(nb, 0.0);
+  std::vector<double> bandNoise(nb, 0.0), bandNoiseTT;  // TT: the trial-to-trial part alone
   double noiseUnits = nT;
   if (nT >= 2) {
     for (int k = 0; k < K; ++k)
@@ -852,6 +955,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     // The cycle-to-cycle spread within the trials, scaled to the grand mean,
     // when larger: trials that repeat one another (the same drive, the same
     // start) can hide a cycle-to-cycle variation that the average still carries.
+    bandNoiseTT = bandNoise;
     std::vector<double> bandCyc(nb, 0.0);
     double dofCyc = 0, cycTot = 0;
     for (const auto& tr : A.trials_) {
@@ -931,6 +1035,69 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     model2 += A.elemFactor(k) * A.modelVar_[k];
     pred2 += A.elemFactor(k) * A.predVar_[k];
   }
+  // ---- phase-coherent bands and the envelope of the others
+  {
+    if (bandNoiseTT.empty()) bandNoiseTT = bandNoise;
+    int Kc = 0;
+    for (const auto& tr : A.trials_) Kc += tr.cycles;
+    const double cyclesPerTrial = nT >= 2 ? double(Kc) / nT : 1.0;
+    A.coherent_.assign(nb, 1);
+    A.envSigma_.assign(nb, 1.0);
+    A.envNoise_.assign(nb, 0.0);
+    A.envMeas_.assign(nb, 0.0);
+    A.envUsed_.assign(nb, 1);
+    // measured power per revolution: the mean over every measured revolution
+    std::vector<std::vector<double>> lpMeas(nb);
+    for (const auto& tr : A.trials_)
+      for (const auto& c : trialCycles(tr, N).cycles) {
+        const auto Cc = rfft(c);
+        for (int b = 0; b < nb; ++b) lpMeas[b].push_back(A.bandPower(Cc, b));
+      }
+    for (int b = 1; b < nb; ++b) {
+      double U = 0, Nn = 0;
+      for (int k : A.bandKs_[b]) U += A.elemFactor(k) * (A.predVar_[k] + A.modelVar_[k]), Nn += A.elemFactor(k) * A.noiseVar_[k];
+      const double P = A.bandPower(nominal.S, b);
+      if (U <= 0.25 * P || U <= Nn || lpMeas[b].empty()) continue;
+      A.coherent_[b] = 0;
+      A.envUsed_[b] = A.bandKs_[b].back() * A.fcrank_ <= 0.4 * A.fs_;
+      A.envNoise_[b] = 2.0 * cyclesPerTrial * bandNoiseTT[b];
+      double m = 0, lv = 0;
+      for (double x : lpMeas[b]) m += x / lpMeas[b].size();
+      A.envMeas_[b] = m;
+      for (double x : lpMeas[b]) lv += std::pow(std::log((x + 1e-30) / (m + 1e-30)), 2) / std::max<std::size_t>(1, lpMeas[b].size() - 1);
+      double pv = 0;
+      int np = 0;
+      const double l0 = std::log(P + A.envNoise_[b] + 1e-30);
+      for (const auto& ps1 : psims)
+        if (ps1.ok) pv += std::pow(std::log(A.bandPower(ps1.S, b) + A.envNoise_[b] + 1e-30) - l0, 2), ++np;
+      if (np) pv /= np;
+      A.envSigma_[b] = std::sqrt(std::max(0.05 * 0.05, pv + simLogVar[b] + lv / lpMeas[b].size()));
+      for (int k : A.bandKs_[b]) A.w2_[k] = 0.0;
+    }
+    int firstInc = 1;
+    while (firstInc < nb && A.coherent_[firstInc]) ++firstInc;
+    if (firstInc < nb) {
+      // the model-form floor in the same features the fit compares
+      model2 = 0;
+      for (int k = 0; k < K; ++k)
+        if (A.coherent_[harmonicBand(k)]) model2 += A.elemFactor(k) * A.modelVar_[k];
+      for (int b = 0; b < nb; ++b) {
+        if (A.coherent_[b] || !A.envUsed_[b]) continue;
+        double e = 0;
+        int np = 0;
+        const double a0 = std::sqrt(A.bandPower(nominal.S, b) + A.envNoise_[b]);
+        for (const auto& ps1 : psims)
+          if (ps1.ok) e += std::pow(std::sqrt(A.bandPower(ps1.S, b) + A.envNoise_[b]) - a0, 2), ++np;
+        model2 += np ? e / np : 0.0;
+      }
+      rep.notes.push_back("above " + fmtNum(A.bandKs_[firstInc].front() * A.fcrank_, 4) +
+                          " Hz the model does not predict the phase of the response (the plausible variations and the "
+                          "cycle-to-cycle variation move it by more than half its amplitude): there the fit compares the power "
+                          "per revolution in bands of crank harmonics, and the sample-by-sample prediction keeps only the part "
+                          "of it that matches the measurement");
+      A.log("explain: " + rep.notes.back());
+    }
+  }
   rep.cycle_variability_mps2 = std::sqrt(pred2);
   A.log("explain: cycle-averaged noise " + fmtNum(std::sqrt(cycNoise2)) + ", simulated cycle-to-cycle variation " +
         fmtNum(std::sqrt(pred2)) + ", model-form floor " + fmtNum(std::sqrt(model2)) + " m/s^2 RMS (" +
@@ -945,11 +1112,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   rep.chi2_before = Analysis::sumsq(r0);
   const double nEl = static_cast<double>(r0.size());
   const double lnN = std::log(nEl);
-  auto cycleRms = [&](const std::vector<cd>& S, double d) {
-    double ms = 0;
-    for (int k = 0; k < K; ++k) ms += A.elemFactor(k) * std::norm(A.M_[k] - S[k] * std::polar(1.0, k * d));
-    return std::sqrt(ms);
-  };
+  auto cycleRms = [&](const std::vector<cd>& S, double d) { return std::sqrt(A.robustMs(S, d)); };
   rep.cycle_rms_before_mps2 = cycleRms(nominal.S, shift0);
 
   // Non-synchronous part: each trial minus the grand cycle average (model independent).
@@ -1323,6 +1486,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     int maxC = 0;
     for (const auto& tr : A.trials_) maxC = std::max(maxC, tr.cycles);
     bool bvUsed = false;
+    std::optional<Sim> ownLong;  // the final model over the trials' length, without base vibration
     const std::vector<std::vector<double>> rawPreBV = rawAfter;
     for (const auto& tone : tones) {
       const double disp = tone.amp / std::pow(kTwoPi * std::max(tone.f, 1e-6), 2);
@@ -1333,9 +1497,21 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       }
       EffectVariant bv{"base_vibration", "x", {}, {}, false};
       const double Aref = std::max(tone.amp, 1e-3);
-      std::vector<json> lsims{finalStudy, applyEffect(finalStudy, bv, {tone.f, Aref, 0.0}),
-                              applyEffect(finalStudy, bv, {tone.f, Aref, 90.0})};
-      auto L3 = A.batch(lsims, maxC + 1);
+      if (!ownLong) ownLong = A.batch({finalStudy}, maxC + 1)[0];
+      // A tone that the fitted model itself produces (the cycle-to-cycle
+      // variation of the sliding in a clearance joint is not synchronous with
+      // the crank) is the mechanism's own response, not a vibrating platform.
+      const double ownAmp = nonSynchronousAmplitude(*ownLong, N, tone.f, 3.0 * df);
+      if (ownAmp >= 0.5 * tone.amp) {
+        rep.notes.push_back("tone at " + fmtNum(tone.f, 4) + " Hz (" + fmtNum(tone.amp, 3) +
+                            " m/s^2): the model's own response has it too (" + fmtNum(ownAmp, 3) +
+                            " m/s^2 not synchronous with the crank over " + std::to_string(maxC + 1) +
+                            " simulated revolutions): not a base vibration");
+        continue;
+      }
+      std::vector<json> lsims{applyEffect(finalStudy, bv, {tone.f, Aref, 0.0}), applyEffect(finalStudy, bv, {tone.f, Aref, 90.0})};
+      auto L2 = A.batch(lsims, maxC + 1);
+      const std::vector<Sim> L3{*ownLong, L2[0], L2[1]};
       if (!L3[0].ok || !L3[1].ok || !L3[2].ok) {
         leftover.push_back(tone);
         continue;
@@ -1499,6 +1675,22 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       ue.description = k == 0 ? "unexplained mean offset " + fmtNum(R.real(), 3) + " m/s^2"
                               : "unexplained crank-harmonic content at order " + std::to_string(k) + " (" + fmtNum(ue.frequency_hz, 4) +
                                     " Hz), " + fmtNum(ue.amplitude_mps2, 3) + " m/s^2";
+      rep.unexplained.push_back(ue);
+    }
+  }
+  {
+    const double q1 = chi2Quantile(1, 1 - options.alpha / nb);
+    for (int b = 1; b < nb; ++b) {
+      if (A.coherent_[b] || !A.envUsed_[b]) continue;
+      const double z = A.envelopeResidual(finalSim.S, b) / A.envSigma_[b];
+      if (z * z < q1) continue;
+      const double meas = std::sqrt(A.envMeas_[b]), sim = std::sqrt(A.bandPower(finalSim.S, b) + A.envNoise_[b]);
+      Unexplained ue;
+      ue.frequency_hz = 0.5 * (A.bandKs_[b].front() + A.bandKs_[b].back()) * A.fcrank_;
+      ue.amplitude_mps2 = std::sqrt(std::abs(meas * meas - sim * sim));
+      ue.description = std::string(meas > sim ? "more" : "less") + " content between " + fmtNum(A.bandKs_[b].front() * A.fcrank_, 4) +
+                       " and " + fmtNum(A.bandKs_[b].back() * A.fcrank_, 4) + " Hz than simulated: " + fmtNum(meas, 3) +
+                       " m/s^2 RMS per revolution measured, " + fmtNum(sim, 3) + " simulated";
       rep.unexplained.push_back(ue);
     }
   }

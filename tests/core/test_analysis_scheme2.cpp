@@ -1,9 +1,9 @@
 // The measured-data analysis on synthetic Scheme 2 rig data (0.25 mm
-// clearance): guide friction at a coulomb coefficient of 0.2. With 0.25 mm clearance the
-// impacts make the model-form floor (plausible variations of clearance,
-// friction, restitution, masses, drawing tolerances) of the same size as the
-// whole residual: the signature of this friction is below it, and the analysis
-// must refuse to attribute the residual to any effect, and say why.
+// clearance): guide friction at a Coulomb coefficient of 0.2. Above about
+// 20 Hz the sliding of the ball in the socket is too sensitive to the
+// uncertain parameters for the phase of the response to be predicted, so the
+// analysis compares the power per revolution there; the friction must be
+// found (within 20 %) and the cycle-averaged residual brought to the noise floor.
 #include "test_analysis_common.h"
 
 using nlohmann::json;
@@ -12,12 +12,15 @@ using namespace jwtest;
 class TestAnalysisScheme2 : public QObject {
   Q_OBJECT
  private slots:
-  void guideFrictionBelowModelFormFloor() {
+  void guideFriction() {
     json e = {{"joints", {{"D", {{"friction", {{"coulomb_coefficient", 0.2}, {"viscous_Nspm", 0.0}}}}}}}};
-    auto r = runCase("guide friction 0.2 (below the model-form floor)", 2, e);
-    QVERIFY(r.report.model_form_floor_mps2 > 10.0 * r.report.cycle_noise_floor_mps2);
-    QVERIFY(r.report.effects.empty());  // neither the friction nor a wrong effect is claimed
-    QVERIFY(hasNote(r.report, "model-form floor"));
+    auto r = runCase("guide friction 0.2", 2, e);
+    const auto* f = findEffect(r.report, "guide_friction");
+    QVERIFY(f);
+    QVERIFY(std::abs(param(*f, "coulomb_coefficient") - 0.2) < 0.04);
+    QVERIFY(hasNote(r.report, "does not predict the phase"));
+    QVERIFY(r.report.cycle_rms_after_mps2 <= 1.3 * r.report.cycle_noise_floor_mps2);
+    QVERIFY(r.report.rms_after_mps2 < 0.5 * r.report.rms_before_mps2);
   }
 };
 
