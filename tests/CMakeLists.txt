@@ -10,17 +10,14 @@ add_test(NAME xvfb_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh st
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
-# Long identification tests on the clearance scheme (several minutes each, not
-# yet verified to pass): built and run only with -DJW_LONG_TESTS=ON.
-option(JW_LONG_TESTS "Also build the long loop-closure tests on Scheme 2" OFF)
+# The loop-closure tests on the clearance scheme (Scheme 2) take about a
+# minute each: they run in the default suite with the label "long" (the
+# sanitizer build leaves them out with ctest -LE long).
 
 # jw_add_tests(<folder> <libs...>): every <folder>/test_*.cpp becomes a test named <folder>_<file>.
 function(jw_add_tests folder)
   set(libs ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
-  if(NOT JW_LONG_TESTS)
-    list(FILTER sources EXCLUDE REGEX "/test_analysis_scheme2[^/]*\\.cpp$")
-  endif()
   foreach(src ${sources})
     get_filename_component(stem ${src} NAME_WE)
     set(name ${folder}_${stem})
@@ -34,6 +31,9 @@ function(jw_add_tests folder)
     set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900)
+    if(stem MATCHES "^test_analysis_scheme2")
+      set_tests_properties(${name} PROPERTIES LABELS long)
+    endif()
     if(folder STREQUAL "ui" OR stem MATCHES "_gui$")
       set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED xvfb
         ENVIRONMENT "DISPLAY=${JW_XVFB_DISPLAY};QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")

@@ -236,8 +236,8 @@ int finishSweep(PreparedSweep& ps, Coordinator& c, const SweepCommandOptions& o)
   }
   const bool stopped = stopRequested().load() && c.left() > 0;
   std::cout << "sweep " << ps.def.name << " (id " << ps.sweep_id << "): " << c.doneTotal() << "/" << c.total() << " done, "
-            << c.failedTotal() << " failed, " << c.storedThisSession() << " stored by this run"
-            << (stopped ? "; stopped: run the same command again to resume" : "") << "\n";
+            << c.failedTotal() << " failed, " << c.storedThisSession() << " stored by this run, " << std::fixed
+            << std::setprecision(2) << c.elapsedSeconds() << " s" << (stopped ? "; stopped: run the same command again to resume" : "") << "\n";
   if (stopped) return 130;
   return c.failedTotal() > 0 ? 3 : 0;
 }

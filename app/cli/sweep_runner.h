@@ -66,6 +66,7 @@ class Coordinator {
   void progress(bool force = false);
   void finish();  // the last progress line and the summary
   int storedThisSession() const { return stored_; }
+  double elapsedSeconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   int doneTotal() const { return done_; }
   int failedTotal() const { return failed_; }
   int total() const { return static_cast<int>(runs_.size()); }
