@@ -32,6 +32,9 @@
 #include <QToolBar>
 #include <QTreeView>
 
+#include <condition_variable>
+#include <map>
+#include <mutex>
 #include <numbers>
 
 #include <vtkPolyData.h>
@@ -76,6 +79,7 @@ struct GuiStepTimer {
   }
 };
 const QString kProjectFilter = QObject::tr("JointWear projects (*.jwdb);;All files (*)");
+void flushViewSettings();  // below, with the view settings
 }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -166,6 +170,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::BottomDockWidgetArea, logDock);
 
   comparisonPool_.setMaxThreadCount(1);
+  readPool_.setMaxThreadCount(1);  // in order: a later read sees at least what an earlier one did
   queue_ = new RunQueue(this);
   runPanel_ = new RunPanel(queue_);
   runPanel_->setObjectName(QStringLiteral("runPanel"));
@@ -236,6 +241,8 @@ MainWindow::~MainWindow() {
   delete queue_;
   queue_ = nullptr;
   comparisonPool_.waitForDone();
+  readPool_.waitForDone();
+  flushViewSettings();
 }
 
 AccelerationChart* MainWindow::accelerationChart() const { return comparison_->accelerationChart(); }
@@ -364,6 +371,7 @@ void MainWindow::showProject() {
   setWindowTitle(tr("%1 — JointWear").arg(name));
   setWindowFilePath(session_->path());
   projectLabel_->setText(session_->path());
+  simulationSchemes_.clear();  // ids of the previous project
   try {
     selection_ = defaultSelection(session_->project());
   } catch (const std::exception& e) {
@@ -379,14 +387,51 @@ void MainWindow::showProject() {
 void MainWindow::refreshTree() {
   GuiStepTimer cost("refreshTree");
   if (!session_) return;
+  ++treeTicket_;  // a read still under way on a worker is older than this one
   ProjectOutline outline;
   try {
     outline = session_->outline();
   } catch (const std::exception& e) {
     log_->append(tr("Cannot read the project: %1").arg(QString::fromStdString(e.what())), LogPanel::Level::Error);
   }
+  applyOutline(outline);
+}
+
+void MainWindow::refreshTreeLater() {
+  if (!session_) return;
+  const int ticket = ++treeTicket_;
+  const QString path = session_->path();
+  struct Read {
+    ProjectOutline outline;
+    QString error;
+  };
+  auto* watcher = new QFutureWatcher<Read>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, path] {
+    watcher->deleteLater();
+    if (ticket != treeTicket_ || !session_ || session_->path() != path) return;  // a newer read, or another project
+    const Read r = watcher->result();
+    if (!r.error.isEmpty()) {
+      log_->append(tr("Cannot read the project: %1").arg(r.error), LogPanel::Level::Error);
+      return;
+    }
+    applyOutline(r.outline);
+  });
+  watcher->setFuture(QtConcurrent::run(&readPool_, [path]() -> Read {
+    Read r;
+    try {
+      auto project = jw::db::Project::open(path);
+      r.outline = ProjectSession::readOutline(*project, path);
+    } catch (const std::exception& e) {
+      r.error = QString::fromStdString(e.what());
+    }
+    return r;
+  }));
+}
+
+void MainWindow::applyOutline(const ProjectOutline& outline) {
+  GuiStepTimer cost("applyOutline");
   fillingTree_ = true;
-  treeModel_->setOutline(outline);
+  const std::vector<int> rebuilt = treeModel_->setOutline(outline);
   // Simulations and experiments carry a check box: checked = shown in the comparison.
   for (int g = 0; g < treeModel_->rowCount(); ++g) {
     QStandardItem* group = treeModel_->item(g);
@@ -406,7 +451,7 @@ void MainWindow::refreshTree() {
     }
   }
   fillingTree_ = false;
-  tree_->expandAll();
+  for (int g : rebuilt) tree_->expandRecursively(treeModel_->index(g, 0));
   log_->append(tr("%1 studies, %2 experiments, %3 simulations, %4 comparisons")
                    .arg(outline.studies.size())
                    .arg(outline.experiments.size())
@@ -456,41 +501,48 @@ void MainWindow::setSelection(const ComparisonSelection& s) {
 
 void MainWindow::refreshComparison() {
   if (!session_) return;
-  // Built on a worker with its own connection (reading and resampling stored runs takes
-  // time); the newest request wins and only drawing happens on the GUI thread.
+  // Built on a worker with its own connection (reading and resampling stored runs and
+  // building the 3D scene take time); the newest request wins and only drawing happens
+  // on the GUI thread.
   const int ticket = ++comparisonTicket_;
   ++comparisonPending_;
   const QString path = session_->path();
   const ComparisonSelection sel = selection_;
-  auto* watcher = new QFutureWatcher<ComparisonData>(this);
+  struct Built {
+    ComparisonData data;
+    WearScene scene;
+    QString studyName;
+  };
+  auto* watcher = new QFutureWatcher<Built>(this);
   connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket] {
     watcher->deleteLater();
     --comparisonPending_;
     if (ticket != comparisonTicket_ || !session_) return;
-    const ComparisonData data = watcher->result();
-    QString studyName = tr("reference platform");
-    try {
-      const auto studies = jw::db::listItems(session_->project(), jw::db::ItemKind::Study);
-      if (!studies.empty()) studyName = studies.front().name;
-    } catch (const std::exception&) {
-    }
+    const Built b = watcher->result();
+    const ComparisonData& data = b.data;
     GuiStepTimer cost("comparison shown");
-    comparison_->setData(data, tr("%1, %2 r/min").arg(studyName).arg(data.crankSpeed_rpm, 0, 'g', 4));
+    comparison_->setData(data, tr("%1, %2 r/min")
+                                   .arg(b.studyName.isEmpty() ? tr("reference platform") : b.studyName)
+                                   .arg(data.crankSpeed_rpm, 0, 'g', 4));
     comparison_->analysisPanel()->setComparison(session_->path(), currentComparisonId_);
     for (const QString& n : data.notes) log_->append(n);
-    wearPanel_->showComparison(data);
+    wearPanel_->showComparison(data, b.scene);
     ++comparisonsShown_;
     emit comparisonShown();
   });
-  watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sel]() -> ComparisonData {
+  watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sel]() -> Built {
+    Built b;
     try {
       auto project = jw::db::Project::open(path);
-      return buildComparison(*project, sel);
+      b.data = buildComparison(*project, sel);
+      const auto studies = jw::db::listItems(*project, jw::db::ItemKind::Study);
+      if (!studies.empty()) b.studyName = studies.front().name;
     } catch (const std::exception& e) {
-      ComparisonData d;
-      d.notes << QObject::tr("Cannot build the comparison: %1").arg(QString::fromStdString(e.what()));
-      return d;
+      b.data = ComparisonData();
+      b.data.notes << QObject::tr("Cannot build the comparison: %1").arg(QString::fromStdString(e.what()));
     }
+    b.scene = WearPanel::buildScene(b.data);
+    return b;
   }));
 }
 
@@ -621,30 +673,68 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
                    .arg(j.message.isEmpty() ? QString() : QStringLiteral(": ") + j.message),
                level);
   if (!session_) return;
-  if (state == RunState::Done) {
-    // A finished run replaces the shown run of the same study and scheme.
-    ComparisonSelection s = selection_;
-    try {
-      const auto info = jw::db::loadSimulation(session_->project(), simulationId);
+  if (state != RunState::Done) {
+    refreshTreeLater();
+    return;
+  }
+  // A finished run replaces the shown run of the same study and scheme. Which one that is,
+  // and the tree, are read on a worker; the GUI thread only applies what was read.
+  const QString path = session_->path();
+  std::vector<qint64> unknown{simulationId};
+  for (qint64 id : selection_.simulationIds)
+    if (!simulationSchemes_.count(id)) unknown.push_back(id);
+  const int ticket = ++treeTicket_;
+  struct Read {
+    std::map<qint64, QString> schemes;  // "<study>|<scheme>", "" for a simulation that is gone
+    ProjectOutline outline;
+    QString error;
+  };
+  auto* watcher = new QFutureWatcher<Read>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, path, simulationId] {
+    watcher->deleteLater();
+    if (!session_ || session_->path() != path) return;
+    const Read r = watcher->result();
+    if (!r.error.isEmpty()) {
+      log_->append(tr("Cannot read the project: %1").arg(r.error), LogPanel::Level::Error);
+      return;
+    }
+    for (const auto& [id, key] : r.schemes) simulationSchemes_[id] = key;
+    const QString finished = simulationSchemes_[simulationId];
+    if (!finished.isEmpty()) {  // (empty: the run is gone already; nothing to show)
+      ComparisonSelection s = selection_;
       auto& v = s.simulationIds;
       v.erase(std::remove_if(v.begin(), v.end(),
                              [&](qint64 other) {
-                               try {
-                                 const auto o = jw::db::loadSimulation(session_->project(), other);
-                                 return o.study_id == info.study_id && o.scheme_key == info.scheme_key;
-                               } catch (const std::exception&) {
-                                 return true;
-                               }
+                               const auto it = simulationSchemes_.find(other);
+                               if (it == simulationSchemes_.end()) return false;  // not read yet: kept
+                               return it->second.isEmpty() || it->second == finished;
                              }),
               v.end());
       v.push_back(simulationId);  // appended: the chart adds one curve, redraws nothing
-    } catch (const std::exception&) {
+      selection_ = s;
+      refreshComparison();
+      saveViewSettings();
     }
-    selection_ = s;
-    refreshComparison();
-    saveViewSettings();
-  }
-  refreshTree();
+    if (ticket == treeTicket_) applyOutline(r.outline);  // else a newer read is under way
+  });
+  watcher->setFuture(QtConcurrent::run(&readPool_, [path, unknown]() -> Read {
+    Read r;
+    try {
+      auto project = jw::db::Project::open(path);
+      for (qint64 id : unknown) {
+        try {
+          const auto info = jw::db::loadSimulation(*project, id);
+          r.schemes[id] = QStringLiteral("%1|%2").arg(info.study_id).arg(info.scheme_key);
+        } catch (const std::exception&) {
+          r.schemes[id] = QString();
+        }
+      }
+      r.outline = ProjectSession::readOutline(*project, path);
+    } catch (const std::exception& e) {
+      r.error = QString::fromStdString(e.what());
+    }
+    return r;
+  }));
 }
 
 qint64 MainWindow::saveComparison(const QString& name) {
@@ -713,6 +803,9 @@ bool MainWindow::exportReport(qint64 comparisonId, const QString& pdfPath, const
     if (error) *error = tr("no stored comparison to export: save or open a comparison first");
     return false;
   }
+  // The report renders its shell images with VTK on this thread; the 3D view's render
+  // thread must not render at the same time (VTK's text rendering is shared).
+  const VtkView::RenderPause pauseTheShellView;
   jw::report::ReportOptions opt;
   opt.pdfPath = pdfPath;
   opt.htmlPath = htmlPath;
@@ -861,25 +954,88 @@ namespace {
 QString settingsGroup(const QString& path) {
   return QStringLiteral("projectViews/") + QString::number(qHash(QFileInfo(path).absoluteFilePath()), 16);
 }
+
+// View settings are written off the GUI thread (QSettings writes its file, under a lock
+// file, on every save: 5-20 ms on a busy disk; a save follows every finished run and
+// every zoom). The latest values of each group win; flushViewSettings() writes what is
+// still pending, on the calling thread, before the settings are read.
+struct SettingsWriter {
+  std::mutex mutex;
+  std::condition_variable idle;
+  std::map<QString, QVariantMap> pending;  // group -> key -> value
+  bool queued = false, writing = false;
+};
+
+SettingsWriter& settingsWriter() {
+  static auto* w = new SettingsWriter;  // never destroyed: a writer may still run at exit
+  return *w;
+}
+
+void writeSettingsGroups(const std::map<QString, QVariantMap>& groups) {
+  if (groups.empty()) return;
+  QSettings st;
+  for (const auto& [group, values] : groups) {
+    st.beginGroup(group);
+    for (auto it = values.begin(); it != values.end(); ++it) st.setValue(it.key(), it.value());
+    st.endGroup();
+  }
+}  // ~QSettings writes the file
+
+void writeViewSettingsLater(const QString& group, QVariantMap values) {
+  SettingsWriter& w = settingsWriter();
+  {
+    std::lock_guard lock(w.mutex);
+    w.pending[group] = std::move(values);
+    if (w.queued) return;
+    w.queued = true;
+  }
+  QThreadPool::globalInstance()->start([] {
+    SettingsWriter& w = settingsWriter();
+    std::map<QString, QVariantMap> todo;
+    {
+      std::lock_guard lock(w.mutex);
+      todo.swap(w.pending);
+      w.queued = false;
+      w.writing = true;
+    }
+    writeSettingsGroups(todo);
+    {
+      std::lock_guard lock(w.mutex);
+      w.writing = false;
+    }
+    w.idle.notify_all();
+  });
+}
+
+void flushViewSettings() {
+  SettingsWriter& w = settingsWriter();
+  std::map<QString, QVariantMap> todo;
+  {
+    std::unique_lock lock(w.mutex);
+    w.idle.wait(lock, [&w] { return !w.writing; });
+    todo.swap(w.pending);  // a writer still queued finds nothing left
+  }
+  writeSettingsGroups(todo);
+}
 }  // namespace
 
 void MainWindow::saveViewSettings() const {
   if (!session_) return;
-  QSettings st;
-  st.beginGroup(settingsGroup(session_->path()));
   QStringList sims;
   for (qint64 id : selection_.simulationIds) sims << QString::number(id);
-  st.setValue("path", session_->path());
-  st.setValue("simulations", sims);
-  st.setValue("experiment", selection_.experimentId);
-  st.setValue("fromDeg", accelerationChart()->visibleFrom_deg());
-  st.setValue("toDeg", accelerationChart()->visibleTo_deg());
-  st.setValue("tab", comparison_->tabs()->currentIndex());
-  st.setValue("splitter", splitter_->saveState());
-  st.endGroup();
+  QVariantMap v;
+  v.insert(QStringLiteral("path"), session_->path());
+  v.insert(QStringLiteral("simulations"), sims);
+  v.insert(QStringLiteral("experiment"), selection_.experimentId);
+  v.insert(QStringLiteral("fromDeg"), accelerationChart()->visibleFrom_deg());
+  v.insert(QStringLiteral("toDeg"), accelerationChart()->visibleTo_deg());
+  v.insert(QStringLiteral("tab"), comparison_->tabs()->currentIndex());
+  v.insert(QStringLiteral("splitter"), splitter_->saveState());
+  writeViewSettingsLater(settingsGroup(session_->path()), std::move(v));
 }
 
 void MainWindow::restoreViewSettings() {
+  flushViewSettings();  // what this or another window saved last
   QSettings st;
   st.beginGroup(settingsGroup(session_->path()));
   if (!st.contains("simulations")) {

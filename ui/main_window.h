@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QThreadPool>
 
+#include <map>
 #include <memory>
 
 #include "ui/comparison_data.h"
@@ -25,6 +26,7 @@ class ComparisonView;
 class ExperimentForm;
 class LogPanel;
 class ProjectSession;
+struct ProjectOutline;
 class ProjectTreeModel;
 class RunPanel;
 class StudyForm;
@@ -97,7 +99,11 @@ class MainWindow : public QMainWindow {
   // new study and opens it in the study form; the variant is then edited there and stored.
   // Returns the new study id, 0 and a log line on failure.
   qint64 duplicateSchemeAsStudy(qint64 studyId, const QString& schemeKey);
+  // Re-reads the project tree now (after an edit made here, which the tree shows at once).
   void refreshTree();
+  // Re-reads the project tree on a worker and shows it when read (after a run: the GUI
+  // thread never waits on the database while runs store their results).
+  void refreshTreeLater();
 
  public slots:
   void newProjectDialog();
@@ -125,6 +131,7 @@ class MainWindow : public QMainWindow {
   void onTreeItemChanged(QStandardItem* item);
   void pollLive();
   void onRunFinished(int row, qint64 simulationId, RunState state);
+  void applyOutline(const ProjectOutline& outline);
   void saveViewSettings() const;
   void restoreViewSettings();
   qint64 firstStudyId() const;
@@ -151,6 +158,11 @@ class MainWindow : public QMainWindow {
   ComparisonSelection selection_;
   bool autoRun_ = true;
   bool fillingTree_ = false;
+  int treeTicket_ = 0;  // the newest tree read wins
+  // Off-GUI-thread reads after runs (tree outline, which shown runs a finished one replaces).
+  QThreadPool readPool_;
+  // Study and scheme of simulations ("<study>|<scheme>", "" once found missing), as read by workers.
+  std::map<qint64, QString> simulationSchemes_;
   QThreadPool comparisonPool_;
   int comparisonTicket_ = 0;
   int comparisonsShown_ = 0;

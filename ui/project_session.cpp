@@ -54,10 +54,11 @@ std::unique_ptr<ProjectSession> ProjectSession::open(const QString& path, bool c
   }
 }
 
-ProjectOutline ProjectSession::outline() const {
+ProjectOutline ProjectSession::outline() const { return readOutline(*project_, path_); }
+
+ProjectOutline ProjectSession::readOutline(jw::db::Project& p, const QString& path) {
   ProjectOutline out;
-  out.projectName = QFileInfo(path_).fileName();
-  jw::db::Project& p = *project_;
+  out.projectName = QFileInfo(path).fileName();
   for (const auto& s : jw::db::listItems(p, jw::db::ItemKind::Study)) {
     // The stored study gives the two values the views show (crank speed, shell radius).
     StudyOutline study = studyOutlineFromJson(jw::db::loadStudyJson(p, s.id));

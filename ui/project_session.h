@@ -26,7 +26,10 @@ class ProjectSession {
   ProjectSession& operator=(const ProjectSession&) = delete;
 
   const QString& path() const { return path_; }
-  ProjectOutline outline() const;
+  ProjectOutline outline() const;  // reads the GUI thread's connection
+  // The outline of the project file at `path` through `project` (any thread's own
+  // connection): what workers read so that the GUI thread does not wait on the database.
+  static ProjectOutline readOutline(jw::db::Project& project, const QString& path);
 
   // Writes a consistent copy of the project to `destination` (replacing it): the copy is
   // made next to it under a temporary name by SQLite (VACUUM INTO) and renamed into place

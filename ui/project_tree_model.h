@@ -2,6 +2,8 @@
 // The project tree: Studies (with their schemes), Experiments, Simulations, Comparisons, Sweeps.
 #include <QStandardItemModel>
 
+#include <vector>
+
 #include "ui/project_outline.h"
 
 namespace jw::ui {
@@ -13,7 +15,10 @@ class ProjectTreeModel : public QStandardItemModel {
   enum Role { KindRole = Qt::UserRole + 1, IdRole };
 
   explicit ProjectTreeModel(QObject* parent = nullptr);
-  void setOutline(const ProjectOutline& outline);
+  // Shows `outline`. Only the groups whose items changed are rebuilt (after a run, the
+  // Simulations group): the others, and what is selected or expanded in them, stay.
+  // Returns the rows of the groups rebuilt.
+  std::vector<int> setOutline(const ProjectOutline& outline);
 };
 
 }  // namespace jw::ui

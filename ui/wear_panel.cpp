@@ -116,29 +116,49 @@ WearPanel::WearPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(split);
 }
 
-void WearPanel::showComparison(const ComparisonData& data) {
-  const double radius_m = data.shellRadius_m;
-  QString key = QStringLiteral("%1|").arg(radius_m);
+QString WearPanel::sceneKey(const ComparisonData& data) {
+  QString key = QStringLiteral("%1|").arg(data.shellRadius_m);
   for (const auto& m : data.shellMaps) key += QString::number(m.simulationId) + QLatin1Char(',');
   for (double q : data.measuredQuadrantMax_m) key += QString::number(q) + QLatin1Char(',');
+  return key;
+}
+
+WearScene WearPanel::buildScene(const ComparisonData& data) {
+  WearScene scene;
+  scene.key = sceneKey(data);
+  if (data.shellMaps.empty()) scene.surface = makeShellSurface(data.shellRadius_m);
+  else
+    scene.surface = makeWearComparisonScene(data.shellMaps, data.shellRadius_m, data.measuredQuadrantMax_m,
+                                            &scene.centres_mm);
+  return scene;
+}
+
+void WearPanel::showComparison(const ComparisonData& data) {
+  if (sceneKey(data) != key_) return showComparison(data, buildScene(data));
   fillTable(data);
-  if (key == key_) return;
-  key_ = key;
-  for (auto& l : labels_) view_->renderer()->RemoveActor(l);
+}
+
+void WearPanel::showComparison(const ComparisonData& data, const WearScene& scene) {
+  const double radius_m = data.shellRadius_m;
+  fillTable(data);
+  if (scene.key == key_ || !scene.surface) return;
+  key_ = scene.key;
+  view_->edit([old = labels_](vtkRenderer* r) {
+    for (const auto& l : old) r->RemoveActor(l);
+  });
   labels_.clear();
   shells_ = static_cast<int>(data.shellMaps.size());
   if (data.shellMaps.empty()) {
-    view_->setSurface(makeShellSurface(radius_m), kPlaceholderScalarName, tr("z [µm]"));
+    view_->setSurface(scene.surface, kPlaceholderScalarName, tr("z [µm]"));
     view_->setCaption(tr("Socket shell of joint C, inner radius %1 mm\n"
                          "PLACEHOLDER colouring: shell z coordinate in µm, not wear\n"
                          "(no stored wear map for the runs shown: right-click a scheme, Predict wear)")
                           .arg(radius_m * 1e3, 0, 'f', 2));
     return;
   }
-  std::vector<std::array<double, 3>> centres;
-  view_->setSurface(makeWearComparisonScene(data.shellMaps, radius_m, data.measuredQuadrantMax_m, &centres),
-                    kWearScalarName, tr("wear depth [µm]"));
-  for (std::size_t i = 0; i < centres.size(); ++i) {
+  const auto& centres = scene.centres_mm;
+  view_->setSurface(scene.surface, kWearScalarName, tr("wear depth [µm]"));
+  for (std::size_t i = 0; i < centres.size() && i < data.shellMaps.size(); ++i) {
     auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
     // Short: the full run names are in the table's header and the project tree.
     const auto& m = data.shellMaps[i];
@@ -147,7 +167,7 @@ void WearPanel::showComparison(const ComparisonData& data) {
     label->GetTextProperty()->SetFontSize(13);
     label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
     label->GetTextProperty()->SetJustificationToCentered();
-    view_->renderer()->AddActor(label);
+    view_->edit([label](vtkRenderer* r) { r->AddActor(label); });
     labels_.push_back(label);
   }
   const bool measured = std::any_of(data.measuredQuadrantMax_m.begin(), data.measuredQuadrantMax_m.end(),

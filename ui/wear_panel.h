@@ -22,12 +22,26 @@ namespace jw::ui {
 
 class VtkView;
 
+// What the 3D view shows for a comparison: built by WearPanel::buildScene, which only
+// processes VTK data (no rendering, no widgets) and may run on a worker thread.
+struct WearScene {
+  QString key;  // what it shows, to skip redrawing the same
+  vtkSmartPointer<vtkPolyData> surface;
+  std::vector<std::array<double, 3>> centres_mm;  // each shell's centre (none: the placeholder)
+};
+
 class WearPanel : public QWidget {
   Q_OBJECT
  public:
   explicit WearPanel(QWidget* parent = nullptr);
 
+  static QString sceneKey(const ComparisonData& data);
+  // The shells of `data` side by side (or the placeholder shell); any thread.
+  static WearScene buildScene(const ComparisonData& data);
+  // Shows `data`, building its scene here (on the GUI thread) when it changed.
   void showComparison(const ComparisonData& data);
+  // Shows `data` with its scene built beforehand (e.g. by the comparison worker).
+  void showComparison(const ComparisonData& data, const WearScene& scene);
   VtkView* view() const { return view_; }
   QTableWidget* quadrantTable() const { return table_; }
   int shellsShown() const { return shells_; }

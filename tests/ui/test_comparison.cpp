@@ -142,7 +142,7 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   QVERIFY(w.selection().experimentId > 0);
   QCOMPARE(w.selection().simulationIds.size(), size_t(4));
   w.resize(1600, 980);
-  QSignalSpy painted(w.shellView(), &QOpenGLWidget::frameSwapped);
+  QSignalSpy painted(w.shellView(), &jw::ui::VtkView::frameSwapped);
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
   if (painted.isEmpty()) QVERIFY(painted.wait(10000));

@@ -40,7 +40,7 @@ class TestMainWindow : public QObject {
   QTemporaryDir dir_;
   // Shows the window and waits until the 3D view has put a frame on screen.
   static bool showAndWait(jw::ui::MainWindow& w) {
-    QSignalSpy painted(w.shellView(), &QOpenGLWidget::frameSwapped);
+    QSignalSpy painted(w.shellView(), &jw::ui::VtkView::frameSwapped);
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
     if (painted.isEmpty() && !painted.wait(10000)) return false;

@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTimer>
 #include <QtTest>
 
@@ -26,6 +27,13 @@
 
 using jw::ui::RunState;
 
+// The application's clock, shared by the stall meter and the event tracer below.
+static QElapsedTimer& appClock() {
+  static QElapsedTimer c;
+  if (!c.isValid()) c.start();
+  return c;
+}
+
 // Longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
 class StallMeter : public QObject {
  public:
@@ -33,19 +41,28 @@ class StallMeter : public QObject {
     timer_.setInterval(5);
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, [this] {
-      const qint64 now = clock_.nsecsElapsed();
-      if (last_ >= 0) worst_ns_ = std::max(worst_ns_, now - last_);
+      const qint64 now = appClock().nsecsElapsed();
+      if (last_ >= 0) {
+        const qint64 gap = now - last_;
+        worst_ns_ = std::max(worst_ns_, gap);
+        if (gap > 25'000'000) gaps_.push_back({now / 1'000'000, gap / 1e6});
+      }
       last_ = now;
     });
-    clock_.start();
     timer_.start();
   }
   double worst_ms() const { return worst_ns_ / 1e6; }
+  // Gaps over 25 ms: when they ended (ms on the application's clock) and how long they were.
+  QString gaps() const {
+    QStringList out;
+    for (const auto& [at, ms] : gaps_) out << QStringLiteral("%1 ms at t=%2 ms").arg(ms, 0, 'f', 1).arg(at);
+    return out.isEmpty() ? QStringLiteral("none") : out.join(QStringLiteral(", "));
+  }
 
  private:
   QTimer timer_;
-  QElapsedTimer clock_;
   qint64 last_ = -1, worst_ns_ = 0;
+  std::vector<std::pair<qint64, double>> gaps_;
 };
 
 class TestRuns : public QObject {
@@ -63,7 +80,7 @@ class TestRuns : public QObject {
     return jw::db::listItems(w.session()->project(), jw::db::ItemKind::Study).front().id;
   }
   static bool showAndWait(jw::ui::MainWindow& w) {
-    QSignalSpy painted(w.shellView(), &QOpenGLWidget::frameSwapped);
+    QSignalSpy painted(w.shellView(), &jw::ui::VtkView::frameSwapped);
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
     if (painted.isEmpty() && !painted.wait(10000)) return false;
@@ -175,8 +192,8 @@ void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
   }
   QVERIFY(!w.runQueue()->busy());
   const double worst = meter.worst_ms();
-  qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms over %.1f s", maxRunning, worst,
-        t.elapsed() / 1000.0);
+  qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms over %.1f s; gaps over 25 ms: %s", maxRunning,
+        worst, t.elapsed() / 1000.0, qPrintable(meter.gaps()));
   // Known, open (issue 6): each repaint of the window (UpdateRequest) costs 30-100 ms
   // because the VTK QOpenGLWidget makes Qt compose the whole window through software
   // GL (llvmpipe under Xvfb); measured with JW_TRACE_SLOW_EVENTS=1, which also names
@@ -218,25 +235,33 @@ void TestRuns::newProjectRunsItsSchemesOnce() {
   QCOMPARE(again.accelerationChart()->curveCount(), 4);
 }
 
-// With JW_TRACE_SLOW_EVENTS set, names every event that keeps the GUI thread over 25 ms.
+// With JW_TRACE_SLOW_EVENTS set, names every event that keeps the GUI thread longer than
+// its value in ms (25 if not a number), with the time it ended on the application's clock.
 class TracingApp : public QApplication {
  public:
   using QApplication::QApplication;
   bool notify(QObject* r, QEvent* e) override {
+    static const int threshold = [] {
+      bool ok = false;
+      const int v = qEnvironmentVariableIntValue("JW_TRACE_SLOW_EVENTS", &ok);
+      return ok && v > 0 ? v : 25;
+    }();
     static const bool trace = qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS");
-    if (!trace) return QApplication::notify(r, e);
+    if (!trace || QThread::currentThread() != thread()) return QApplication::notify(r, e);
     QElapsedTimer t;
     t.start();
     const int type = e->type();
     const bool res = QApplication::notify(r, e);
-    if (t.elapsed() > 25)  // a timer is named by its owner (the timer itself is anonymous)
-      qInfo("slow event %d to %s '%s' (in %s): %lld ms", type, r->metaObject()->className(), qPrintable(r->objectName()),
-            r->parent() ? r->parent()->metaObject()->className() : "-", t.elapsed());
+    if (t.elapsed() > threshold)  // a timer is named by its owner (the timer itself is anonymous)
+      qInfo("slow event %d to %s '%s' (in %s): %lld ms, ended at t=%lld ms", type, r->metaObject()->className(),
+            qPrintable(r->objectName()), r->parent() ? r->parent()->metaObject()->className() : "-", t.elapsed(),
+            appClock().elapsed());
     return res;
   }
 };
 
 int main(int argc, char** argv) {
+  appClock();
   jw::ui::setDefaultSurfaceFormat();
   QCoreApplication::setOrganizationName("JointWearTest");
   QCoreApplication::setApplicationName("ui_test_runs");

@@ -1,4 +1,4 @@
-// The VTK view renders inside a Qt 6 QOpenGLWidget: a coloured, opaque image that a
+// The VTK view renders off-screen into the widget: a coloured, opaque image that a
 // mouse drag rotates.
 #include <QDir>
 #include <QSignalSpy>
@@ -24,7 +24,7 @@ class TestVtkView : public QObject {
 
  private:
   static QImage renderShown(jw::ui::VtkView& view) {
-    QSignalSpy painted(&view, &QOpenGLWidget::frameSwapped);
+    QSignalSpy painted(&view, &jw::ui::VtkView::frameSwapped);
     view.show();
     if (!QTest::qWaitForWindowExposed(&view)) return {};
     if (painted.isEmpty() && !painted.wait(10000)) return {};
