@@ -1,4 +1,4 @@
-# The workbench widgets: Qt 6 Widgets, Qt Charts, and VTK rendered inside a QOpenGLWidget.
+# The workbench widgets: Qt 6 Widgets, Qt Charts, and VTK rendered off-screen (own GL context, render thread).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 file(GLOB_RECURSE JW_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # ui/report/ is its own library (jw_report): the CLI links it without the widgets. It also

@@ -79,6 +79,12 @@ void AccelerationChart::setTitle(const QString& title) { chart()->setTitle(title
 void AccelerationChart::setValueAxisTitle(const QString& title) { axisAccel_->setTitleText(title); }
 
 QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
+  QLineSeries* series = addCurveUnfitted(curve);
+  fitAxes();
+  return series;
+}
+
+QLineSeries* AccelerationChart::addCurveUnfitted(const AccelerationCurve& curve) {
   const size_t n = std::min(curve.crankAngle_deg.size(), curve.accel_mps2.size());
   lastBand_ = nullptr;
   auto* series = new QLineSeries;
@@ -86,16 +92,20 @@ QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
   QList<QPointF> points;
   points.reserve(static_cast<qsizetype>(n));
   for (size_t i = 0; i < n; ++i) points.append(QPointF(curve.crankAngle_deg[i], curve.accel_mps2[i]));
-  series->replace(points);
 
   if (curve.spread.size() == n && n > 0) {
     // The band first, so the line is drawn over it.
+    QList<QPointF> up, down;
+    up.reserve(static_cast<qsizetype>(n));
+    down.reserve(static_cast<qsizetype>(n));
+    for (size_t i = 0; i < n; ++i) {
+      up.append(QPointF(curve.crankAngle_deg[i], curve.accel_mps2[i] + curve.spread[i]));
+      down.append(QPointF(curve.crankAngle_deg[i], curve.accel_mps2[i] - curve.spread[i]));
+    }
     auto* upper = new QLineSeries;
     auto* lower = new QLineSeries;
-    for (size_t i = 0; i < n; ++i) {
-      upper->append(curve.crankAngle_deg[i], curve.accel_mps2[i] + curve.spread[i]);
-      lower->append(curve.crankAngle_deg[i], curve.accel_mps2[i] - curve.spread[i]);
-    }
+    upper->replace(up);
+    lower->replace(down);
     auto* band = new QAreaSeries(upper, lower);
     band->setName(curve.name + tr(" ±1σ between trials"));
     QColor fill = curve.colour.isValid() ? curve.colour : QColor(120, 120, 200);
@@ -107,6 +117,8 @@ QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
     band->attachAxis(axisAngle_);
     band->attachAxis(axisAccel_);
   }
+  // Added and attached while empty, then filled: Qt Charts lays the points out once, not
+  // again for each axis attached and for the pen.
   chart()->addSeries(series);
   series->attachAxis(axisAngle_);
   series->attachAxis(axisAccel_);
@@ -115,7 +127,7 @@ QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
   pen.setWidthF(curve.width);
   if (curve.dashed) pen.setStyle(Qt::DashLine);
   series->setPen(pen);
-  fitAxes();
+  series->replace(points);
   return series;
 }
 
@@ -156,7 +168,7 @@ void AccelerationChart::setCurves(const std::vector<std::pair<QString, Accelerat
   for (const auto& [key, curve] : curves) {
     const bool shown = std::any_of(keyed_.begin(), keyed_.end(), [&](const Keyed& k) { return k.key == key; });
     if (shown) continue;
-    QLineSeries* line = addCurve(decimatedForDisplay(curve));
+    QLineSeries* line = addCurveUnfitted(decimatedForDisplay(curve));  // fitted once, below
     keyed_.push_back({key, line, lastBand_});
   }
   fitAxes();
@@ -254,6 +266,9 @@ void AccelerationChart::setAngleRange(double from, double to) {
   const double span = to - from;
   if (from < 0.0) from = 0.0, to = std::min(360.0, span);
   if (to > 360.0) to = 360.0, from = std::max(0.0, 360.0 - span);
+  // The same range again (e.g. every comparison shown keeps the zoom): nothing to lay out
+  // anew; the value axis is fitted whenever curves change.
+  if (std::abs(axisAngle_->min() - from) < 1e-9 && std::abs(axisAngle_->max() - to) < 1e-9) return;
   axisAngle_->setRange(from, to);
   const double width = to - from;
   axisAngle_->setTickCount(width > 200 ? 9 : width > 60 ? 7 : 6);

@@ -87,6 +87,7 @@ class AccelerationChart : public QChartView {
 
  private:
   void fitAxes();
+  QLineSeries* addCurveUnfitted(const AccelerationCurve& curve);  // addCurve without fitting the value axis
   void updateCursorGraphics();
   void setAngleRange(double from_deg, double to_deg);
 

@@ -243,13 +243,9 @@ void ComparisonView::appendLive(qint64 id, const QString& label, const QColor& c
   if (it == live_.end()) {
     Live l;
     l.id = id;
-    AccelerationCurve c;
-    c.name = tr("%1 (running)").arg(label);
-    c.colour = colour;
-    c.width = 1.4;
-    l.accel = accel_->addCurve(c);
-    l.disp = disp_->addCurve(c);
-    l.vel = vel_->addCurve(c);
+    l.curve.name = tr("%1 (running)").arg(label);
+    l.curve.colour = colour;
+    l.curve.width = 1.4;
     live_.push_back(l);
     it = live_.end() - 1;
   }
@@ -270,16 +266,23 @@ void ComparisonView::appendLive(qint64 id, const QString& label, const QColor& c
     if (i < disp.size()) L.x.append(QPointF(angle[i], disp[i] * 1e3));
     if (i < vel.size()) L.v.append(QPointF(angle[i], vel[i]));
   }
+  // Drawn on the chart shown only; a chart's live series is made when its tab is first
+  // shown during the run (each new series costs Qt Charts a legend and layout pass).
   const int tab = tabs_->currentIndex();
-  if (tab == AccelerationTab || tab > VelocityTab) accel_->appendPoints(L.accel, L.a, true);
-  if (tab == DisplacementTab) disp_->appendPoints(L.disp, L.x, true);
-  if (tab == VelocityTab) vel_->appendPoints(L.vel, L.v, true);
+  auto draw = [&L](AccelerationChart* chart, QLineSeries*& series, const QList<QPointF>& points) {
+    if (!series) series = chart->addCurve(L.curve);
+    chart->appendPoints(series, points, true);
+  };
+  if (tab == AccelerationTab || tab > VelocityTab) draw(accel_, L.accel, L.a);
+  if (tab == DisplacementTab) draw(disp_, L.disp, L.x);
+  if (tab == VelocityTab) draw(vel_, L.vel, L.v);
 }
 
 void ComparisonView::removeLive(qint64 id) {
   auto it = std::find_if(live_.begin(), live_.end(), [id](const Live& l) { return l.id == id; });
   if (it == live_.end()) return;
   for (auto [chart, s] : {std::pair{accel_, it->accel}, {disp_, it->disp}, {vel_, it->vel}}) {
+    if (!s) continue;
     chart->chart()->removeSeries(s);
     delete s;
   }
@@ -294,7 +297,7 @@ size_t ComparisonView::liveSamplesReceived(qint64 id) const {
 
 int ComparisonView::livePointCount(qint64 id) const {
   for (const Live& l : live_)
-    if (l.id == id) return static_cast<int>(l.accel->count());
+    if (l.id == id) return l.accel ? static_cast<int>(l.accel->count()) : 0;
   return 0;
 }
 

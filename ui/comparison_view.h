@@ -65,7 +65,8 @@ class ComparisonView : public QWidget {
   void applyPending(int tab);
   struct Live {
     qint64 id = 0;
-    QLineSeries* accel = nullptr;
+    AccelerationCurve curve;  // name and pen of the live series
+    QLineSeries* accel = nullptr;  // null until its chart shows the run
     QLineSeries* disp = nullptr;
     QLineSeries* vel = nullptr;
     double lastAngle = -1.0;

@@ -32,6 +32,12 @@
 #include <QToolBar>
 #include <QTreeView>
 
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -68,18 +74,44 @@
 namespace jw::ui {
 
 namespace {
-// With JW_TRACE_SLOW_EVENTS set, names a GUI-thread step over 15 ms (to find event-loop stalls).
+// With JW_TRACE_SLOW_EVENTS set, names a GUI-thread step longer than its value in ms (15
+// if not a number), with the thread's CPU time in it (less than the step's time: the
+// thread waited for a core).
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
 struct GuiStepTimer {
   const char* what;
   QElapsedTimer t;
-  explicit GuiStepTimer(const char* w) : what(w) { t.start(); }
+  double cpu0;
+  explicit GuiStepTimer(const char* w) : what(w), cpu0(threadCpuMs()) { t.start(); }
   ~GuiStepTimer() {
-    static const bool on = qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS");
-    if (on && t.elapsed() > 15) qInfo("gui step %s: %lld ms", what, static_cast<long long>(t.elapsed()));
+    static const int threshold = [] {
+      if (!qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS")) return -1;
+      bool ok = false;
+      const int v = qEnvironmentVariableIntValue("JW_TRACE_SLOW_EVENTS", &ok);
+      return ok && v > 0 ? v : 15;
+    }();
+    if (threshold >= 0 && t.elapsed() > threshold)
+      qInfo("gui step %s: %lld ms (cpu %.0f ms)", what, static_cast<long long>(t.elapsed()), threadCpuMs() - cpu0);
   }
 };
 const QString kProjectFilter = QObject::tr("JointWear projects (*.jwdb);;All files (*)");
 void flushViewSettings();  // below, with the view settings
+
+// Called first by the window's background reads (comparison, tree, sweep): their thread
+// yields to the GUI thread, 5 steps nicer than it was (Linux nice applies per thread).
+void yieldToGuiThread() {
+  static thread_local bool done = false;
+  if (done) return;
+  done = true;
+  const auto tid = static_cast<id_t>(::gettid());
+  errno = 0;
+  const int now = getpriority(PRIO_PROCESS, tid);
+  if (errno == 0) setpriority(PRIO_PROCESS, tid, std::min(19, now + 5));
+}
 }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -417,6 +449,7 @@ void MainWindow::refreshTreeLater() {
     applyOutline(r.outline);
   });
   watcher->setFuture(QtConcurrent::run(&readPool_, [path]() -> Read {
+    yieldToGuiThread();
     Read r;
     try {
       auto project = jw::db::Project::open(path);
@@ -531,6 +564,7 @@ void MainWindow::refreshComparison() {
     emit comparisonShown();
   });
   watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sel]() -> Built {
+    yieldToGuiThread();
     Built b;
     try {
       auto project = jw::db::Project::open(path);
@@ -569,6 +603,7 @@ void MainWindow::showSweep(qint64 sweepId) {
     emit sweepShown(sweepId);
   });
   watcher->setFuture(QtConcurrent::run(&comparisonPool_, [path, sweepId]() -> Loaded {
+    yieldToGuiThread();
     Loaded l;
     try {
       auto project = jw::db::Project::open(path);
@@ -698,6 +733,7 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
       log_->append(tr("Cannot read the project: %1").arg(r.error), LogPanel::Level::Error);
       return;
     }
+    GuiStepTimer cost("finished run applied");
     for (const auto& [id, key] : r.schemes) simulationSchemes_[id] = key;
     const QString finished = simulationSchemes_[simulationId];
     if (!finished.isEmpty()) {  // (empty: the run is gone already; nothing to show)
@@ -718,6 +754,7 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
     if (ticket == treeTicket_) applyOutline(r.outline);  // else a newer read is under way
   });
   watcher->setFuture(QtConcurrent::run(&readPool_, [path, unknown]() -> Read {
+    yieldToGuiThread();
     Read r;
     try {
       auto project = jw::db::Project::open(path);

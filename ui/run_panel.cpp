@@ -93,10 +93,10 @@ void RunPanel::updateRow(int row) {
   table_->item(row, NameColumn)->setText(QStringLiteral("#%1  %2").arg(j.simulationId).arg(j.name));
   table_->item(row, StateColumn)->setText(toString(j.state));
   if (auto* bar = qobject_cast<QProgressBar*>(table_->cellWidget(row, ProgressColumn))) {
-    // QProgressBar::setValue repaints at once (repaint(), not update()); in a window holding
-    // the VTK QOpenGLWidget every such repaint composes the whole window (40-60 ms each under
-    // software GL), so four bars stalled the event loop 150-260 ms per poll. With updates off
-    // the value is set silently and re-enabling schedules one ordinary, coalesced update.
+    // QProgressBar::setValue repaints at once (repaint(), not update()): one synchronous
+    // repaint and flush per bar and poll. With updates off the value is set silently and
+    // re-enabling schedules one ordinary update, coalesced with the rest of the window.
+    // (While the window held a QOpenGLWidget each such repaint cost 40-60 ms.)
     bar->setUpdatesEnabled(false);
     bar->setValue(static_cast<int>(j.fraction * 1000.0));
     bar->setUpdatesEnabled(true);

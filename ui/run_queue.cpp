@@ -90,7 +90,7 @@ RunQueue::RunQueue(QObject* parent) : QObject(parent) {
   pool_.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
   storePool_.setMaxThreadCount(1);  // inserts one after the other, never on the GUI thread
   auto* timer = new QTimer(this);
-  timer->setInterval(250);  // each repaint costs GUI time (the window composes a GL view)
+  timer->setInterval(250);  // 4 progress updates a second: each repaint costs GUI time
   connect(timer, &QTimer::timeout, this, &RunQueue::poll);
   timer->start();
 }

@@ -89,7 +89,7 @@ class RunQueue : public QObject {
   };
   NewSamples takeNewSamples(int row);
 
-  // Refreshes states and progress from the workers; the timer calls it every 100 ms.
+  // Refreshes states and progress from the workers; the timer calls it every 250 ms.
   void poll();
 
  signals:

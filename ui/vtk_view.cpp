@@ -320,6 +320,7 @@ bool VtkView::ensureContext() {
   thread_ = std::make_unique<QThread>();
   thread_->setObjectName(QStringLiteral("VtkView render"));
   worker_ = new QObject;
+  worker_->setObjectName(QStringLiteral("VtkView render worker"));
   worker_->moveToThread(thread_.get());
   context->moveToThread(thread_.get());
   context_ = context.release();

@@ -2,6 +2,8 @@
 // with its channels stored; a cancelled run stops within a second, is marked
 // "cancelled" and stores no channel; several runs go at once; a new project runs its
 // schemes by itself; the GUI thread never stalls more than 50 ms while runs go.
+#include <time.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -26,6 +28,13 @@
 #include "ui/vtk_view.h"
 
 using jw::ui::RunState;
+
+// CPU time the calling thread has used.
+static double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
 
 // The application's clock, shared by the stall meter and the event tracer below.
 static QElapsedTimer& appClock() {
@@ -248,14 +257,19 @@ class TracingApp : public QApplication {
     }();
     static const bool trace = qEnvironmentVariableIsSet("JW_TRACE_SLOW_EVENTS");
     if (!trace || QThread::currentThread() != thread()) return QApplication::notify(r, e);
+    // Named before delivery: the event may delete its receiver (DeferredDelete).
+    const int type = e->type();
+    const char* cls = r->metaObject()->className();
+    const char* parentCls = r->parent() ? r->parent()->metaObject()->className() : "-";
+    const QString name = r->objectName();
     QElapsedTimer t;
     t.start();
-    const int type = e->type();
+    const double cpu0 = threadCpuMs();
     const bool res = QApplication::notify(r, e);
+    // The thread's CPU time tells work (cpu close to the wall time) from waiting for a core.
     if (t.elapsed() > threshold)  // a timer is named by its owner (the timer itself is anonymous)
-      qInfo("slow event %d to %s '%s' (in %s): %lld ms, ended at t=%lld ms", type, r->metaObject()->className(),
-            qPrintable(r->objectName()), r->parent() ? r->parent()->metaObject()->className() : "-", t.elapsed(),
-            appClock().elapsed());
+      qInfo("slow event %d to %s '%s' (in %s): %lld ms (cpu %.0f ms), ended at t=%lld ms", type, cls,
+            qPrintable(name), parentCls, t.elapsed(), threadCpuMs() - cpu0, appClock().elapsed());
     return res;
   }
 };
