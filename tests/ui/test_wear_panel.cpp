@@ -172,6 +172,28 @@ void TestWearPanel::predictWearRunsOnTheQueue() {
   QVERIFY2(w.runQueue()->job(row).state == ui::RunState::Done, qPrintable(w.runQueue()->job(row).message));
   const qint64 id = w.runQueue()->job(row).simulationId;
   QCOMPARE(db::loadWearMaps(*p_, id).size(), size_t(1));
+
+  // The workbench shows the new run in place of the older run of its scheme: its shell in
+  // the 3D view beside scheme 2's, and its column in the quadrant table.
+  QTableWidget* t = w.wearPanel()->quadrantTable();
+  auto shown = [&] {
+    for (int c = 0; c < t->columnCount(); ++c)
+      if (t->horizontalHeaderItem(c) && t->horizontalHeaderItem(c)->text().startsWith(QString("sim %1 ").arg(id)))
+        return true;
+    return false;
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(shown(), 20000);
+  QCOMPARE(w.wearPanel()->shellsShown(), 2);
+  QSignalSpy painted(w.shellView(), &ui::VtkView::frameSwapped);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  if (painted.isEmpty()) QVERIFY(painted.wait(10000));
+  const QImage view = w.shellView()->grabFramebuffer();
+  const auto vs = jw::test::imageStats(view);
+  QVERIFY2(vs.distinctColours > 100, qPrintable(QString("3D: %1 colours").arg(vs.distinctColours)));
+  QVERIFY2(vs.nonBackgroundFraction > 0.05, qPrintable(QString("3D: non-bg %1").arg(vs.nonBackgroundFraction)));
+  QTest::qWait(100);
+  QVERIFY(w.grab().save("screenshots/main_window_wear.png"));
 }
 
 int main(int argc, char** argv) {
