@@ -1,8 +1,14 @@
 // Runs on worker threads: a run streams its samples into the chart and ends "done"
 // with its channels stored; a cancelled run stops within a second, is marked
 // "cancelled" and stores no channel; several runs go at once; a new project runs its
-// schemes by itself; the GUI thread never stalls more than 50 ms while runs go.
+// schemes by itself; the GUI thread never stalls more than 50 ms while runs go (the
+// time it waits for a core on an oversubscribed machine aside).
+#include <fcntl.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <tuple>
 
 #include <QApplication>
 #include <QDir>
@@ -43,7 +49,24 @@ static QElapsedTimer& appClock() {
   return c;
 }
 
-// Longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
+// How long the calling thread has waited, runnable, for a core (the scheduler's run-queue
+// delay, /proc/thread-self/schedstat, field 2); -1 where the kernel does not say.
+static qint64 runQueueWaitNs() {
+  const int fd = ::open("/proc/thread-self/schedstat", O_RDONLY);
+  if (fd < 0) return -1;
+  char buf[128];
+  const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+  ::close(fd);
+  if (n <= 0) return -1;
+  buf[n] = 0;
+  unsigned long long cpu = 0, wait = 0;
+  return std::sscanf(buf, "%llu %llu", &cpu, &wait) == 2 ? static_cast<qint64>(wait) : -1;
+}
+
+// Longest gap between ticks of a 5 ms timer: how long the event loop was blocked. Each
+// gap is also counted without the time the GUI thread spent waiting for a core while
+// runnable: what the application itself blocked (work, or waiting on a lock, the disk or
+// OpenGL), as opposed to what other processes on a shared machine took from it.
 class StallMeter : public QObject {
  public:
   StallMeter() {
@@ -51,27 +74,36 @@ class StallMeter : public QObject {
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, [this] {
       const qint64 now = appClock().nsecsElapsed();
+      const qint64 wait = runQueueWaitNs();
       if (last_ >= 0) {
         const qint64 gap = now - last_;
+        const qint64 own = wait >= 0 && lastWait_ >= 0 ? gap - (wait - lastWait_) : gap;
         worst_ns_ = std::max(worst_ns_, gap);
-        if (gap > 25'000'000) gaps_.push_back({now / 1'000'000, gap / 1e6});
+        worstOwn_ns_ = std::max(worstOwn_ns_, own);
+        if (gap > 25'000'000) gaps_.push_back({now / 1'000'000, gap / 1e6, own / 1e6});
       }
       last_ = now;
+      lastWait_ = wait;
     });
     timer_.start();
   }
   double worst_ms() const { return worst_ns_ / 1e6; }
-  // Gaps over 25 ms: when they ended (ms on the application's clock) and how long they were.
+  // The longest gap less the time the GUI thread waited for a core in it.
+  double worstOwn_ms() const { return worstOwn_ns_ / 1e6; }
+  bool knowsWaits() const { return lastWait_ >= 0; }
+  // Gaps over 25 ms: how long, the part not spent waiting for a core, when they ended (ms
+  // on the application's clock).
   QString gaps() const {
     QStringList out;
-    for (const auto& [at, ms] : gaps_) out << QStringLiteral("%1 ms at t=%2 ms").arg(ms, 0, 'f', 1).arg(at);
+    for (const auto& [at, ms, own] : gaps_)
+      out << QStringLiteral("%1 (own %2) ms at t=%3 ms").arg(ms, 0, 'f', 1).arg(own, 0, 'f', 1).arg(at);
     return out.isEmpty() ? QStringLiteral("none") : out.join(QStringLiteral(", "));
   }
 
  private:
   QTimer timer_;
-  qint64 last_ = -1, worst_ns_ = 0;
-  std::vector<std::pair<qint64, double>> gaps_;
+  qint64 last_ = -1, lastWait_ = -1, worst_ns_ = 0, worstOwn_ns_ = 0;
+  std::vector<std::tuple<qint64, double, double>> gaps_;
 };
 
 class TestRuns : public QObject {
@@ -200,17 +232,22 @@ void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
     QTest::qWait(20);
   }
   QVERIFY(!w.runQueue()->busy());
-  const double worst = meter.worst_ms();
-  qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms over %.1f s; gaps over 25 ms: %s", maxRunning,
-        worst, t.elapsed() / 1000.0, qPrintable(meter.gaps()));
-  // Known, open (issue 6): each repaint of the window (UpdateRequest) costs 30-100 ms
-  // because the VTK QOpenGLWidget makes Qt compose the whole window through software
-  // GL (llvmpipe under Xvfb); measured with JW_TRACE_SLOW_EVENTS=1, which also names
-  // the GUI steps over 15 ms (refreshTree 20-30 ms, onRunFinished 20-80 ms). The fix is
-  // to take the 3D view out of the widget window (off-screen VTK into an image, or a
-  // separate native window). Until then an expected failure (XFAIL; XPASS once fixed).
-  if (worst > 50.0) QEXPECT_FAIL("", "window repaints through the VTK QOpenGLWidget stall 90-160 ms (open)", Continue);
+  const double worst = meter.worst_ms(), own = meter.worstOwn_ms();
+  qInfo("longest event-loop stall during 4 runs (%d at once): %.1f ms, %.1f ms without waiting for a core%s, over "
+        "%.1f s; gaps over 25 ms: %s",
+        maxRunning, worst, own, meter.knowsWaits() ? "" : " (unknown here)", t.elapsed() / 1000.0,
+        qPrintable(meter.gaps()));
+  // At most 50 ms. (Once every repaint of the window composed it through software GL for
+  // the VTK QOpenGLWidget: 90-250 ms; the 3D view now renders off-screen on a thread of
+  // its own.) On a shared, oversubscribed machine a stall can also be the GUI thread
+  // waiting for a core, work of other processes rather than of the application: a stall
+  // over 50 ms that is within 50 ms without that wait is an expected failure; a stall the
+  // application makes itself (work, or waiting on a lock, the disk or OpenGL) fails.
+  // JW_TRACE_SLOW_EVENTS=<ms> names the slow GUI steps and their CPU time.
+  if (worst > 50.0 && own <= 50.0 && meter.knowsWaits())
+    QEXPECT_FAIL("", "over 50 ms only while the GUI thread waited for a core (machine oversubscribed)", Continue);
   QVERIFY2(worst <= 50.0, qPrintable(QString("event loop stalled %1 ms").arg(worst)));
+  QVERIFY2(own <= 50.0, qPrintable(QString("event loop stalled %1 ms, not waiting for a core").arg(own)));
   // Several at once: at least as many as the pool's idealThreadCount. (A job still
   // shows "running" while its results are stored off the GUI thread, when the pool
   // may already have started the next one, so the count shown can be one more.)
