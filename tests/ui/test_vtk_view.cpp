@@ -5,10 +5,15 @@
 #include <QSurfaceFormat>
 #include <QtTest>
 #include <QApplication>
+#include <QThread>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <set>
 
 #include "image_checks.h"
 #include "ui/gl_format.h"
@@ -21,6 +26,7 @@ class TestVtkView : public QObject {
   void rendersColouredOpaqueShell();
   void mouseDragRotatesCamera();
   void rendersAgainAfterReparenting();
+  void framesRenderOffTheGuiThread();
 
  private:
   static QImage renderShown(jw::ui::VtkView& view) {
@@ -100,6 +106,48 @@ void TestVtkView::rendersAgainAfterReparenting() {
   const auto s = jw::test::imageStats(img);
   QVERIFY2(s.distinctColours > 200, qPrintable(QString("%1 distinct colours").arg(s.distinctColours)));
   QVERIFY2(s.opaqueFraction > 0.999, qPrintable(QString("opaque fraction %1").arg(s.opaqueFraction)));
+}
+
+// VTK renders on the view's render thread, never on the GUI thread: a drag moves the
+// camera at once (in the GUI thread, between frames) and the frames follow.
+void TestVtkView::framesRenderOffTheGuiThread() {
+  struct Seen {
+    std::mutex mutex;
+    std::set<Qt::HANDLE> threads;
+  };
+  auto seen = std::make_shared<Seen>();  // outlives the view and its observer
+  jw::ui::VtkView view;
+  view.resize(600, 480);
+  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  QVERIFY(!renderShown(view).isNull());
+  view.edit([seen](vtkRenderer* r) {  // runs on the render thread before the next frame
+    auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+    cb->SetClientData(seen.get());
+    cb->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+      auto* s = static_cast<Seen*>(data);
+      std::lock_guard lock(s->mutex);
+      s->threads.insert(QThread::currentThreadId());
+    });
+    r->AddObserver(vtkCommand::StartEvent, cb);
+  });
+  const int before = view.framesRendered();
+  const QPoint start(300, 240);
+  QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, start);
+  for (int i = 1; i <= 20; ++i) {
+    const QPointF p = start + QPoint(6 * i, 2 * i);
+    QMouseEvent move(QEvent::MouseMove, p, view.mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&view, &move);
+    QTest::qWait(15);  // frames are rendered meanwhile, the moves held back and applied between them
+  }
+  QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, start + QPoint(120, 40));
+  const QImage last = view.grabFramebuffer();  // waits for the frame under way, renders the last moves
+  QVERIFY(!last.isNull());
+  QVERIFY2(view.framesRendered() >= before + 2, qPrintable(QString::number(view.framesRendered() - before)));
+  std::lock_guard lock(seen->mutex);
+  QVERIFY(!seen->threads.empty());
+  QVERIFY2(!seen->threads.count(QThread::currentThreadId()), "VTK rendered on the GUI thread");
+  qInfo("%d frames during the drag, the last in %.1f ms on the render thread", view.framesRendered() - before,
+        view.lastRenderMs());
 }
 
 int main(int argc, char** argv) {
