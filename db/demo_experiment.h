@@ -23,7 +23,8 @@ namespace jw::db {
 std::vector<int> demoSchemes();
 
 // The undeclared effect of the demo rig: a 2nd-order crank speed ripple of 6 %
-// (3 % is below the model-form floor of the clearance schemes: explain refuses it).
+// (explain finds it on schemes 2 and 3; on scheme 1, 0.01 mm clearance, the
+// impacts move the response more than the ripple does, and explain says so).
 nlohmann::json demoRigEffects();
 
 // Everything makeSyntheticRig needs for scheme's demo trials (deterministic:

@@ -45,5 +45,8 @@ jw_add_tests(core jw_core)
 jw_add_tests(db jw_db)
 if(JW_BUILD_GUI)
   jw_add_tests(ui jw_ui)
+  # It measures the GUI thread's longest stall during runs: alone, so that no
+  # other test (at normal priority, unlike the niced run workers) starves it or Xvfb.
+  set_tests_properties(ui_test_runs PROPERTIES RUN_SERIAL TRUE)
 endif()
 jw_add_tests(app jw_db)

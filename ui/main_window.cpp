@@ -48,6 +48,7 @@
 
 #include "db/comparison_store.h"
 #include "db/default_project.h"
+#include "db/demo_experiment.h"
 #include "db/experiment_store.h"
 #include "db/measured_import.h"
 #include "db/project_items.h"
@@ -270,6 +271,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() {
   // Workers stop within one solver step; wait for them before the project closes.
+  if (demoCancel_) demoCancel_->store(true);
   delete queue_;
   queue_ = nullptr;
   comparisonPool_.waitForDone();
@@ -370,6 +372,8 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
   saveViewSettings();
   // Runs of the old project stop first: their workers hold its connections.
   queue_->setProjectPath(QString());
+  demoRows_.clear();
+  if (demoCancel_) demoCancel_->store(true);
   auto next = ProjectSession::open(path, createIfMissing, &why);
   if (!next) {
     if (session_) queue_->setProjectPath(session_->path());
@@ -386,8 +390,10 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
                        : tr("Created project %1 with the reference study").arg(session_->path()));
   showProject();
   if (!existed && autoRun_) {
-    log_->append(tr("New project: running the study's schemes once so the chart shows the clearance curves"));
-    runAllSchemes();
+    log_->append(tr("New project: running the study's schemes once so the chart shows the clearance curves, "
+                    "then adding the synthetic demo experiments"));
+    const auto rows = runAllSchemes();
+    demoRows_ = std::set<int>(rows.begin(), rows.end());
   }
   return true;
 }
@@ -673,6 +679,52 @@ int MainWindow::enqueue(qint64 studyId, const QString& schemeKey, int cycles, do
   }
 }
 
+// The demo experiments take three synthetic-rig runs (a few seconds): on a
+// worker with its own connection; the comparisons open when stored.
+void MainWindow::addDemoExperiments() {
+  if (!session_) return;
+  const QString path = session_->path();
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  demoCancel_ = cancel;
+  struct Out {
+    std::vector<qint64> comparisons;
+    QString error;
+  };
+  auto* watcher = new QFutureWatcher<Out>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, path, cancel] {
+    watcher->deleteLater();
+    const Out o = watcher->result();
+    if (cancel->load() || !session_ || session_->path() != path) return;
+    if (!o.error.isEmpty()) {
+      log_->append(tr("Demo experiments not added: %1").arg(o.error), LogPanel::Level::Error);
+      emit demoReady(false);
+      return;
+    }
+    log_->append(tr("Added the synthetic demo experiments (schemes 1-3, labelled synthetic) and %1 comparisons")
+                     .arg(o.comparisons.size()));
+    refreshTreeLater();
+    // Scheme 2 (the uncoated clearance joint) is the one the paper discusses most.
+    if (o.comparisons.size() >= 2) openComparison(o.comparisons[1]);
+    else if (!o.comparisons.empty()) openComparison(o.comparisons.front());
+    emit demoReady(true);
+  });
+  watcher->setFuture(QtConcurrent::run(&readPool_, [path, cancel]() -> Out {
+    Out o;
+    try {
+      auto project = jw::db::Project::open(path);
+      const auto studies = jw::db::listItems(*project, jw::db::ItemKind::Study);
+      if (studies.empty()) throw std::runtime_error("the project has no study");
+      std::vector<qint64> sims;
+      for (const auto& s : jw::db::listItems(*project, jw::db::ItemKind::Simulation)) sims.push_back(s.id);
+      const auto experiments = jw::db::addDemoExperiments(*project, studies.front().id, [cancel](const QString&) { return !cancel->load(); });
+      o.comparisons = jw::db::addDemoComparisons(*project, experiments, sims);
+    } catch (const std::exception& e) {
+      o.error = QString::fromStdString(e.what());
+    }
+    return o;
+  }));
+}
+
 std::vector<int> MainWindow::runAllSchemes(qint64 studyId, int cycles) {
   std::vector<int> rows;
   if (!session_) return rows;
@@ -708,6 +760,7 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
                    .arg(j.message.isEmpty() ? QString() : QStringLiteral(": ") + j.message),
                level);
   if (!session_) return;
+  if (demoRows_.erase(row) && demoRows_.empty()) addDemoExperiments();
   if (state != RunState::Done) {
     refreshTreeLater();
     return;

@@ -6,7 +6,9 @@
 #include <QThreadPool>
 
 #include <map>
+#include <atomic>
 #include <memory>
+#include <set>
 
 #include "ui/comparison_data.h"
 #include "ui/run_queue.h"
@@ -42,7 +44,9 @@ class MainWindow : public QMainWindow {
 
   // Opens (or, with createIfMissing, creates) a project and shows it. On failure the
   // current project stays open, the log says why, and `error` is set. No dialogs.
-  // A newly created project runs its schemes once when autoRunNewProjects() is set.
+  // A newly created project runs its schemes once when autoRunNewProjects() is set,
+  // then gets the synthetic demo experiments and their comparisons (db/demo_experiment,
+  // on a worker) and opens the Scheme 2 one: demoReady() when done.
   bool openProject(const QString& path, bool createIfMissing, QString* error = nullptr);
   // Save As without dialogs: copies the project to `destination`, then opens the copy.
   bool saveProjectAs(const QString& destination, QString* error = nullptr);
@@ -116,6 +120,8 @@ class MainWindow : public QMainWindow {
  signals:
   void comparisonShown();
   void sweepShown(qint64 sweepId);
+  // First start: the demo experiments and comparisons are stored (ok) or could not be.
+  void demoReady(bool ok);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -168,6 +174,10 @@ class MainWindow : public QMainWindow {
   int comparisonsShown_ = 0;
   qint64 currentComparisonId_ = 0;
   int comparisonPending_ = 0;  // what the 3D view shows, to skip redrawing the same
+  // First start: run-queue rows of the new project's scheme runs; the demo follows them.
+  std::set<int> demoRows_;
+  std::shared_ptr<std::atomic<bool>> demoCancel_;
+  void addDemoExperiments();
 };
 
 }  // namespace jw::ui

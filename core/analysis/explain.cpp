@@ -419,6 +419,19 @@ class Analysis {
       if (!coherent_[b] && envUsed_[b]) ms += std::pow(std::sqrt(envMeas_[b]) - std::sqrt(bandPower(S, b) + envNoise_[b]), 2);
     return ms;
   }
+  // robustMs band by band; with ref, the change from prediction ref instead of the residual.
+  std::vector<double> robustBands(const std::vector<cd>& S, double d, const std::vector<cd>* ref = nullptr, double dref = 0) const {
+    std::vector<double> out(coherent_.size(), 0.0);
+    for (int k = 0; k <= N_ / 2; ++k)
+      if (coherent_[harmonicBand(k)])
+        out[harmonicBand(k)] += elemFactor(k) * std::norm((ref ? (*ref)[k] * std::polar(1.0, k * dref) : M_[k]) - S[k] * std::polar(1.0, k * d));
+    for (std::size_t b = 0; b < coherent_.size(); ++b)
+      if (!coherent_[b] && envUsed_[b])
+        out[b] = std::pow(std::sqrt(ref ? bandPower(*ref, b) + envNoise_[b] : envMeas_[b]) - std::sqrt(bandPower(S, b) + envNoise_[b]), 2);
+    return out;
+  }
+  std::vector<double> modelBand_;  // the model-form floor per band, in the terms of robustBands
+
   // The prediction on the crank-angle grid: the coherent bands as simulated;
   // an incoherent band scaled by its least-squares gain on the measured cycle
   // average, in [0, 1] (content of unknown phase is best predicted by little
@@ -752,6 +765,26 @@ void refine(Fitter& f, FitResult& fr, int maxIter) {
 
 // ---------------------------------------------------------------- spectra
 
+// x with every frequency farther than halfWidth from f removed (FFT of the
+// record), and the bins at the crank harmonics fh, 2 fh, ... too unless f is one.
+std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, double halfWidth, double fh) {
+  const int n = static_cast<int>(x.size());
+  if (n < 2) return x;
+  auto X = rfft(x);
+  const double df = fs / n;
+  const double offHarmonic = std::abs(f / fh - std::round(f / fh)) * fh;
+  for (std::size_t j = 0; j < X.size(); ++j) {
+    const double fj = j * df, dh = std::abs(fj / fh - std::round(fj / fh)) * fh;
+    if (std::abs(fj - f) > std::max(halfWidth, df) || (offHarmonic > df && dh < 0.5 * df)) X[j] = 0;
+  }
+  std::vector<double> out(n);
+  std::lock_guard<std::mutex> lock(detail::fftwMutex());
+  fftw_plan p = fftw_plan_dft_c2r_1d(n, reinterpret_cast<fftw_complex*>(X.data()), out.data(), FFTW_ESTIMATE);
+  fftw_execute(p);
+  fftw_destroy_plan(p);
+  return out;
+}
+
 // Amplitude of the part of a simulated response that does not repeat from
 // revolution to revolution, within +-halfWidth of f (an equivalent sinusoid).
 double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth) {
@@ -1074,22 +1107,23 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       A.envSigma_[b] = std::sqrt(std::max(0.05 * 0.05, pv + simLogVar[b] + lv / lpMeas[b].size()));
       for (int k : A.bandKs_[b]) A.w2_[k] = 0.0;
     }
+    // the model-form floor in the same features the fit compares
+    A.modelBand_.assign(nb, 0.0);
+    for (int k = 0; k < K; ++k)
+      if (A.coherent_[harmonicBand(k)]) A.modelBand_[harmonicBand(k)] += A.elemFactor(k) * A.modelVar_[k];
+    for (int b = 0; b < nb; ++b) {
+      if (A.coherent_[b] || !A.envUsed_[b]) continue;
+      int np = 0;
+      const double a0 = std::sqrt(A.bandPower(nominal.S, b) + A.envNoise_[b]);
+      for (const auto& ps1 : psims)
+        if (ps1.ok) A.modelBand_[b] += std::pow(std::sqrt(A.bandPower(ps1.S, b) + A.envNoise_[b]) - a0, 2), ++np;
+      if (np) A.modelBand_[b] /= np;
+    }
+    model2 = 0;
+    for (double f : A.modelBand_) model2 += f;
     int firstInc = 1;
     while (firstInc < nb && A.coherent_[firstInc]) ++firstInc;
     if (firstInc < nb) {
-      // the model-form floor in the same features the fit compares
-      model2 = 0;
-      for (int k = 0; k < K; ++k)
-        if (A.coherent_[harmonicBand(k)]) model2 += A.elemFactor(k) * A.modelVar_[k];
-      for (int b = 0; b < nb; ++b) {
-        if (A.coherent_[b] || !A.envUsed_[b]) continue;
-        double e = 0;
-        int np = 0;
-        const double a0 = std::sqrt(A.bandPower(nominal.S, b) + A.envNoise_[b]);
-        for (const auto& ps1 : psims)
-          if (ps1.ok) e += std::pow(std::sqrt(A.bandPower(ps1.S, b) + A.envNoise_[b]) - a0, 2), ++np;
-        model2 += np ? e / np : 0.0;
-      }
       rep.notes.push_back("above " + fmtNum(A.bandKs_[firstInc].front() * A.fcrank_, 4) +
                           " Hz the model does not predict the phase of the response (the plausible variations and the "
                           "cycle-to-cycle variation move it by more than half its amplitude): there the fit compares the power "
@@ -1329,6 +1363,20 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   // scores of every candidate id (refined, else screened)
   std::map<std::string, CandidateScore> scores;
   std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but below the model-form floor
+  // An effect must change the cycle-averaged prediction by more than the
+  // plausible variations of the uncertain parameters do, and improve it by more
+  // than they could, in the bands where it changes it (its support): below the
+  // model-form floor there its improvement cannot be told from the model's own
+  // uncertainty. Returns the improvement and the floor (mean squares) over the support.
+  auto floorTest = [&](const Eval& fit, const std::vector<cd>& refS, double refShift) {
+    const auto before = A.robustBands(refS, refShift), after = A.robustBands(fit.sim.S, fit.shift);
+    const auto change = A.robustBands(fit.sim.S, fit.shift, &refS, refShift);
+    double gain = 0, floor = 0;
+    bool any = false;
+    for (int b = 0; b < nb; ++b)
+      if (change[b] > A.modelBand_[b]) gain += before[b] - after[b], floor += A.modelBand_[b], any = true;
+    return std::make_pair(any ? gain : 0.0, any ? floor : model2);
+  };
   auto scoreOf = [&](const FitResult& fr, double chi2, bool isRef) {
     CandidateScore c;
     c.id = fr.spec.v[0]->id;
@@ -1342,13 +1390,12 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     // plausible variations of the uncertain parameters do: below the model-form
     // floor its improvement cannot be told from the model's own uncertainty.
     if (c.significant && fr.eval && fr.eval->ok) {
-      const double after = cycleRms(fr.eval->sim.S, fr.eval->shift);
-      const double gain2 = rep.cycle_rms_before_mps2 * rep.cycle_rms_before_mps2 - after * after;
-      if (!(gain2 > model2)) {
+      const auto [gain2, floor2] = floorTest(*fr.eval, nominal.S, shift0);
+      if (!(gain2 > floor2)) {
         c.significant = false;
         belowFloor.push_back(c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") + " improves the cycle-averaged residual by " +
-                             fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS, below the model-form floor " +
-                             fmtNum(std::sqrt(model2), 3) + " m/s^2");
+                             fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS where it acts, below the model-form floor there " +
+                             fmtNum(std::sqrt(floor2), 3) + " m/s^2");
       }
     }
     std::vector<double> x;
@@ -1406,8 +1453,8 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         const double d = best->chi2 - pr.chi2;
         bool aboveFloor = true;
         if (pr.eval && pr.eval->ok && best->eval && best->eval->ok) {
-          const double b1 = cycleRms(best->eval->sim.S, best->eval->shift), b2 = cycleRms(pr.eval->sim.S, pr.eval->shift);
-          aboveFloor = b1 * b1 - b2 * b2 > model2;
+          const auto [gain2, floor2] = floorTest(*pr.eval, best->eval->sim.S, best->eval->shift);
+          aboveFloor = gain2 > floor2;
           if (!aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0)
             belowFloor.push_back(pr.spec.name() + ": the second effect improves the cycle-averaged residual by less than the model-form floor");
         }
@@ -1539,6 +1586,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
           const double b0 = interp(L3[0].th, L3[0].s, x);
           d0[s] = interp(L3[1].th, L3[1].s, x) - b0;
           d9[s] = interp(L3[2].th, L3[2].s, x) - b0;
+        }
+        // Only the response at the tone, off the crank harmonics: with a
+        // clearance joint the base motion also moves the sliding in the socket,
+        // whose phase no model predicts; that part of the difference is not the
+        // vibration's signature.
+        d0 = bandpass(d0, A.fs_, tone.f, 3.0 * df, A.fcrank_);
+        d9 = bandpass(d9, A.fs_, tone.f, 3.0 * df, A.fcrank_);
+        for (std::size_t s = 0; s < n; ++s) {
           G(0, 0) += d0[s] * d0[s], G(0, 1) += d0[s] * d9[s], G(1, 1) += d9[s] * d9[s];
           h(0) += d0[s] * rawAfter[i][s], h(1) += d9[s] * rawAfter[i][s];
         }
@@ -1569,7 +1624,11 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       cs.delta_chi2 = dchi2;
       cs.score = dbic;
       cs.p_value = pv;
-      cs.significant = pv < alphaC && dbic > 0;
+      // A platform vibration that accounts for a fraction of the tone is not what makes it.
+      cs.significant = pv < alphaC && dbic > 0 && am >= 0.5 * tone.amp;
+      if (pv < alphaC && dbic > 0 && !cs.significant)
+        rep.notes.push_back("tone at " + fmtNum(tone.f, 4) + " Hz (" + fmtNum(tone.amp, 3) + " m/s^2): a base vibration fitted to it has " +
+                            fmtNum(am, 3) + " m/s^2 only (the response of the mechanism to it differs): not a base vibration");
       cs.parameters = {{"frequency_hz", tone.f}, {"frequency_hz_sigma", sf}, {"acceleration_amplitude_mps2", am},
                        {"acceleration_amplitude_mps2_sigma", as}, {"axis", "x"}, {"phase_deg_per_trial", phases}};
       if (!scores.count("base_vibration") || cs.score > scores["base_vibration"].score) scores["base_vibration"] = cs;

@@ -260,25 +260,45 @@ void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
 void TestRuns::newProjectRunsItsSchemesOnce() {
   jw::ui::MainWindow w;  // auto-run on, as in the application
   QVERIFY(w.autoRunNewProjects());
+  QSignalSpy demo(&w, &jw::ui::MainWindow::demoReady);
   QVERIFY(w.openProject(dir_.filePath("fresh.jwdb"), true));
   QVERIFY(showAndWait(w));
   QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->count() == 4 && !w.runQueue()->busy(), 60000);
   const auto sims = jw::db::listItems(w.session()->project(), jw::db::ItemKind::Simulation);
   QCOMPARE(sims.size(), size_t(4));
   for (const auto& s : sims) QVERIFY2(s.detail.endsWith("done"), qPrintable(s.detail));
-  // The ideal-joint run (scheme 0) is the dashed reference; three clearance curves over it.
-  QTRY_COMPARE(w.accelerationChart()->curveCount(), 4);
-  QCOMPARE(w.accelerationChart()->curve(0)->pen().style(), Qt::DashLine);
-  QVERIFY(w.accelerationChart()->curve(0)->name().contains("Scheme 0"));
+
+  // Then the demo experiments: one per clearance scheme, labelled synthetic, each with a
+  // stored comparison; the Scheme 2 one opens.
+  QTRY_VERIFY_WITH_TIMEOUT(demo.count() == 1, 120000);
+  QCOMPARE(demo.at(0).at(0).toBool(), true);
+  const auto exps = jw::db::listItems(w.session()->project(), jw::db::ItemKind::Experiment);
+  QCOMPARE(exps.size(), size_t(3));
+  for (const auto& e : exps) {
+    const auto info = jw::db::loadExperiment(w.session()->project(), e.id);
+    QVERIFY2(info.name.contains("Synthetic") && info.name.contains("(demo)"), qPrintable(info.name));
+    QVERIFY2(info.notes.startsWith("SYNTHETIC"), qPrintable(info.notes));
+  }
+  const auto comps = jw::db::listItems(w.session()->project(), jw::db::ItemKind::Comparison);
+  QCOMPARE(comps.size(), size_t(3));
+  QCOMPARE(w.currentComparisonId(), comps[1].id);
+  QVERIFY(w.waitForComparison());
+  // The measured mean of the synthetic scheme 2 trials over the reference and scheme 2 runs.
+  bool measured = false;
+  for (int i = 0; i < w.accelerationChart()->curveCount(); ++i)
+    measured |= w.accelerationChart()->curve(i)->name().contains("Synthetic rig, scheme 2");
+  QVERIFY(measured);
   QTest::qWait(200);
   QVERIFY(w.grab().save("screenshots/new_project_all_schemes.png"));
+  const int curves = w.accelerationChart()->curveCount();
 
-  // Reopening shows the same runs, nothing re-run.
+  // Reopening shows the same, nothing re-run or added again.
   jw::ui::MainWindow again;
   QVERIFY(again.openProject(dir_.filePath("fresh.jwdb"), false));
   QVERIFY(again.waitForComparison());
   QCOMPARE(again.runQueue()->count(), 0);
-  QCOMPARE(again.accelerationChart()->curveCount(), 4);
+  QCOMPARE(again.accelerationChart()->curveCount(), curves);
+  QCOMPARE(jw::db::listItems(again.session()->project(), jw::db::ItemKind::Experiment).size(), size_t(3));
 }
 
 // With JW_TRACE_SLOW_EVENTS set, names every event that keeps the GUI thread longer than
