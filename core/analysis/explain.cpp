@@ -419,19 +419,6 @@ class Analysis {
       if (!coherent_[b] && envUsed_[b]) ms += std::pow(std::sqrt(envMeas_[b]) - std::sqrt(bandPower(S, b) + envNoise_[b]), 2);
     return ms;
   }
-  // robustMs band by band; with ref, the change from prediction ref instead of the residual.
-  std::vector<double> robustBands(const std::vector<cd>& S, double d, const std::vector<cd>* ref = nullptr, double dref = 0) const {
-    std::vector<double> out(coherent_.size(), 0.0);
-    for (int k = 0; k <= N_ / 2; ++k)
-      if (coherent_[harmonicBand(k)])
-        out[harmonicBand(k)] += elemFactor(k) * std::norm((ref ? (*ref)[k] * std::polar(1.0, k * dref) : M_[k]) - S[k] * std::polar(1.0, k * d));
-    for (std::size_t b = 0; b < coherent_.size(); ++b)
-      if (!coherent_[b] && envUsed_[b])
-        out[b] = std::pow(std::sqrt(ref ? bandPower(*ref, b) + envNoise_[b] : envMeas_[b]) - std::sqrt(bandPower(S, b) + envNoise_[b]), 2);
-    return out;
-  }
-  std::vector<double> modelBand_;  // the model-form floor per band, in the terms of robustBands
-
   // The prediction on the crank-angle grid: the coherent bands as simulated;
   // an incoherent band scaled by its least-squares gain on the measured cycle
   // average, in [0, 1] (content of unknown phase is best predicted by little
@@ -1108,19 +1095,18 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       for (int k : A.bandKs_[b]) A.w2_[k] = 0.0;
     }
     // the model-form floor in the same features the fit compares
-    A.modelBand_.assign(nb, 0.0);
+    model2 = 0;
     for (int k = 0; k < K; ++k)
-      if (A.coherent_[harmonicBand(k)]) A.modelBand_[harmonicBand(k)] += A.elemFactor(k) * A.modelVar_[k];
+      if (A.coherent_[harmonicBand(k)]) model2 += A.elemFactor(k) * A.modelVar_[k];
     for (int b = 0; b < nb; ++b) {
       if (A.coherent_[b] || !A.envUsed_[b]) continue;
+      double e = 0;
       int np = 0;
       const double a0 = std::sqrt(A.bandPower(nominal.S, b) + A.envNoise_[b]);
       for (const auto& ps1 : psims)
-        if (ps1.ok) A.modelBand_[b] += std::pow(std::sqrt(A.bandPower(ps1.S, b) + A.envNoise_[b]) - a0, 2), ++np;
-      if (np) A.modelBand_[b] /= np;
+        if (ps1.ok) e += std::pow(std::sqrt(A.bandPower(ps1.S, b) + A.envNoise_[b]) - a0, 2), ++np;
+      model2 += np ? e / np : 0.0;
     }
-    model2 = 0;
-    for (double f : A.modelBand_) model2 += f;
     int firstInc = 1;
     while (firstInc < nb && A.coherent_[firstInc]) ++firstInc;
     if (firstInc < nb) {
@@ -1363,20 +1349,6 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   // scores of every candidate id (refined, else screened)
   std::map<std::string, CandidateScore> scores;
   std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but below the model-form floor
-  // An effect must change the cycle-averaged prediction by more than the
-  // plausible variations of the uncertain parameters do, and improve it by more
-  // than they could, in the bands where it changes it (its support): below the
-  // model-form floor there its improvement cannot be told from the model's own
-  // uncertainty. Returns the improvement and the floor (mean squares) over the support.
-  auto floorTest = [&](const Eval& fit, const std::vector<cd>& refS, double refShift) {
-    const auto before = A.robustBands(refS, refShift), after = A.robustBands(fit.sim.S, fit.shift);
-    const auto change = A.robustBands(fit.sim.S, fit.shift, &refS, refShift);
-    double gain = 0, floor = 0;
-    bool any = false;
-    for (int b = 0; b < nb; ++b)
-      if (change[b] > A.modelBand_[b]) gain += before[b] - after[b], floor += A.modelBand_[b], any = true;
-    return std::make_pair(any ? gain : 0.0, any ? floor : model2);
-  };
   auto scoreOf = [&](const FitResult& fr, double chi2, bool isRef) {
     CandidateScore c;
     c.id = fr.spec.v[0]->id;
@@ -1389,13 +1361,17 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     // An effect must change the cycle-averaged prediction by more than the
     // plausible variations of the uncertain parameters do: below the model-form
     // floor its improvement cannot be told from the model's own uncertainty.
+    // An effect must change the cycle-averaged prediction by more than the
+    // plausible variations of the uncertain parameters do: below the model-form
+    // floor its improvement cannot be told from the model's own uncertainty.
     if (c.significant && fr.eval && fr.eval->ok) {
-      const auto [gain2, floor2] = floorTest(*fr.eval, nominal.S, shift0);
-      if (!(gain2 > floor2)) {
+      const double after = cycleRms(fr.eval->sim.S, fr.eval->shift);
+      const double gain2 = rep.cycle_rms_before_mps2 * rep.cycle_rms_before_mps2 - after * after;
+      if (!(gain2 > model2)) {
         c.significant = false;
         belowFloor.push_back(c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") + " improves the cycle-averaged residual by " +
-                             fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS where it acts, below the model-form floor there " +
-                             fmtNum(std::sqrt(floor2), 3) + " m/s^2");
+                             fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS, below the model-form floor " +
+                             fmtNum(std::sqrt(model2), 3) + " m/s^2");
       }
     }
     std::vector<double> x;
@@ -1453,8 +1429,8 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         const double d = best->chi2 - pr.chi2;
         bool aboveFloor = true;
         if (pr.eval && pr.eval->ok && best->eval && best->eval->ok) {
-          const auto [gain2, floor2] = floorTest(*pr.eval, best->eval->sim.S, best->eval->shift);
-          aboveFloor = gain2 > floor2;
+          const double b1 = cycleRms(best->eval->sim.S, best->eval->shift), b2 = cycleRms(pr.eval->sim.S, pr.eval->shift);
+          aboveFloor = b1 * b1 - b2 * b2 > model2;
           if (!aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0)
             belowFloor.push_back(pr.spec.name() + ": the second effect improves the cycle-averaged residual by less than the model-form floor");
         }
