@@ -214,7 +214,11 @@ RunQueue::NewSamples RunQueue::takeNewSamples(int row) {
   if (row < 0 || row >= count()) return out;
   RunJob& j = jobs_[static_cast<size_t>(row)];
   LiveSamples& L = j.shared->live;
-  std::lock_guard lock(L.mutex);
+  // Never wait for the worker: it runs niced, and if it is preempted while it
+  // holds the lock the GUI thread would wait for it to get a core again
+  // (priority inversion). A busy lock means the samples come with the next poll.
+  std::unique_lock lock(L.mutex, std::try_to_lock);
+  if (!lock.owns_lock()) return out;
   const size_t n = L.angle_deg.size();
   if (n <= j.samplesTaken) return out;
   const auto b = static_cast<long>(j.samplesTaken);
