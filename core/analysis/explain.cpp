@@ -55,6 +55,17 @@ std::vector<cd> rfft(const std::vector<double>& x) {
   return out;
 }
 
+std::vector<double> irfft(std::vector<cd> X, int n) {
+  std::vector<double> out(n);
+  if (n == 0) return out;
+  X.resize(n / 2 + 1);
+  std::lock_guard<std::mutex> lock(fftwMutex());
+  fftw_plan p = fftw_plan_dft_c2r_1d(n, reinterpret_cast<fftw_complex*>(X.data()), out.data(), FFTW_ESTIMATE);
+  fftw_execute(p);
+  fftw_destroy_plan(p);
+  return out;
+}
+
 double periodicSample(const std::vector<double>& th, const std::vector<double>& v, double phi) {
   const std::size_t n = th.size();
   if (n == 0) return 0.0;
@@ -468,12 +479,7 @@ std::vector<double> Analysis::predictionGrid(const std::vector<cd>& S, double d)
     const double g = den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0;
     for (int k : bandKs_[b]) X[k] *= g;
   }
-  std::vector<double> out(N_);
-  std::lock_guard<std::mutex> lock(detail::fftwMutex());
-  fftw_plan p = fftw_plan_dft_c2r_1d(N_, reinterpret_cast<fftw_complex*>(X.data()), out.data(), FFTW_ESTIMATE);
-  fftw_execute(p);
-  fftw_destroy_plan(p);
-  return out;
+  return detail::irfft(std::move(X), N_);
 }
 
 // ---------------------------------------------------------------- fitting
@@ -764,12 +770,7 @@ std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, 
     const double fj = j * df, dh = std::abs(fj / fh - std::round(fj / fh)) * fh;
     if (std::abs(fj - f) > std::max(halfWidth, df) || (offHarmonic > df && dh < 0.5 * df)) X[j] = 0;
   }
-  std::vector<double> out(n);
-  std::lock_guard<std::mutex> lock(detail::fftwMutex());
-  fftw_plan p = fftw_plan_dft_c2r_1d(n, reinterpret_cast<fftw_complex*>(X.data()), out.data(), FFTW_ESTIMATE);
-  fftw_execute(p);
-  fftw_destroy_plan(p);
-  return out;
+  return detail::irfft(std::move(X), n);
 }
 
 // Amplitude of the part of a simulated response that does not repeat from

@@ -9,6 +9,8 @@ using cd = std::complex<double>;
 
 // Real FFT scaled by 1/N: X_k = (1/N) sum_j x_j e^{-2 pi i jk/N}, k = 0..N/2.
 std::vector<cd> rfft(const std::vector<double>& x);
+// Its inverse: the n samples whose rfft is X (X[0..n/2]).
+std::vector<double> irfft(std::vector<cd> X, int n);
 
 // A periodic signal of the crank angle from samples over (about) one
 // revolution: th increasing (unwrapped), v its values; evaluated at any angle.
