@@ -22,8 +22,10 @@
 
 namespace jw::ui {
 
-AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(parent) {
-  auto* chart = new QChart;
+// The chart is given to the base constructor: QChartView(parent) would make a default chart
+// that a later setChart() releases without deleting (a leak).
+AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(new QChart, parent) {
+  QChart* chart = this->chart();
   chart->setTheme(QChart::ChartThemeLight);
   chart->setMargins(QMargins(8, 8, 12, 4));
   chart->layout()->setContentsMargins(0, 0, 0, 0);
@@ -48,7 +50,6 @@ AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(parent) {
   chart->addAxis(axisAngle_, Qt::AlignBottom);
   chart->addAxis(axisAccel_, Qt::AlignLeft);
 
-  setChart(chart);
   setRenderHint(QPainter::Antialiasing);
   setFrameShape(QFrame::NoFrame);
   setBackgroundBrush(chart->backgroundBrush());
@@ -106,7 +107,13 @@ QLineSeries* AccelerationChart::addCurveUnfitted(const AccelerationCurve& curve)
     auto* lower = new QLineSeries;
     upper->replace(up);
     lower->replace(down);
-    auto* band = new QAreaSeries(upper, lower);
+    // QAreaSeries(upper, lower) leaves the two bounds to the caller: the band owns them here,
+    // so the chart's removeSeries + delete (and removeAllSeries) free them with it.
+    auto* band = new QAreaSeries;
+    upper->setParent(band);
+    lower->setParent(band);
+    band->setUpperSeries(upper);
+    band->setLowerSeries(lower);
     band->setName(curve.name + tr(" ±1σ between trials"));
     QColor fill = curve.colour.isValid() ? curve.colour : QColor(120, 120, 200);
     fill.setAlpha(60);

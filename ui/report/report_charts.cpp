@@ -62,7 +62,12 @@ void withChart(const ChartSpec& spec, const std::function<void(QGraphicsScene&)>
         lo = std::min(lo, s.accel_mps2[k] - s.spread_mps2[k]);
         hi = std::max(hi, s.accel_mps2[k] + s.spread_mps2[k]);
       }
-      auto* area = new QAreaSeries(upper, lower);
+      // QAreaSeries(upper, lower) does not own its bounds: the area does here (freed with the chart).
+      auto* area = new QAreaSeries;
+      upper->setParent(area);
+      lower->setParent(area);
+      area->setUpperSeries(upper);
+      area->setLowerSeries(lower);
       area->setName(QObject::tr("trial spread (±1 SD)"));
       QColor c = s.colour;
       c.setAlpha(60);
