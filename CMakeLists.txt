@@ -21,8 +21,34 @@ option(JW_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(JW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # ASan + UBSan, sized for CI on two cores (scripts/ci-sanitizers.sh; measured
+  # costs there). Left out, each for a multiple of the run time on the Eigen
+  # code: ASan's use-after-scope (about 3x), UBSan's null (a null dereference
+  # still stops with ASan's SEGV report) and pointer-overflow checks, and in the
+  # engine library (jw_core) UBSan's alignment check (about 2x; the readers
+  # there are fuzzed with it, scripts/ci-fuzz.sh). Kept: heap/stack/global
+  # overflows, use-after-free, double free, leaks, signed overflow, shifts,
+  # bounds, vptr, bool/enum loads, missing returns.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,pointer-overflow
+                      -fno-sanitize-address-use-after-scope -fno-omit-frame-pointer
+                      "$<$<STREQUAL:$<TARGET_PROPERTY:NAME>,jw_core>:-fno-sanitize=alignment>")
   add_link_options(-fsanitize=address,undefined)
+  # Every executable gets a dlclose() that unloads nothing (tests/sanitizer_dlclose.c):
+  # third-party modules closed before LeakSanitizer's exit-time check (Mesa's driver,
+  # OpenMPI's components) stay mapped, so it scans their globals and names their
+  # frames; otherwise their leaks show as "<unknown module>", beyond tests/lsan.supp.
+  add_library(jw_sanitizer_dlclose OBJECT tests/sanitizer_dlclose.c)
+  link_libraries("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:jw_sanitizer_dlclose>")
+  add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:LINKER:--export-dynamic-symbol=dlclose>")
+  # A cheap instrumented build: -O1 and line tables only (-g1) replace the build
+  # type's -O2/-O3 and -g (NDEBUG kept, as in Release); reports still name
+  # function, file and line (inlined frames are folded into their caller).
+  # Debug keeps its own flags.
+  if(CMAKE_BUILD_TYPE AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    string(TOUPPER "${CMAKE_BUILD_TYPE}" jw_build_type)
+    set(CMAKE_C_FLAGS_${jw_build_type} "-O1 -g1 -DNDEBUG")
+    set(CMAKE_CXX_FLAGS_${jw_build_type} "-O1 -g1 -DNDEBUG")
+  endif()
 endif()
 
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/jw/version.h @ONLY)

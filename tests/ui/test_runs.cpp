@@ -244,10 +244,15 @@ void TestRuns::severalRunsAtOnceWithoutStallingTheGui() {
   // over 50 ms that is within 50 ms without that wait is an expected failure; a stall the
   // application makes itself (work, or waiting on a lock, the disk or OpenGL) fails.
   // JW_TRACE_SLOW_EVENTS=<ms> names the slow GUI steps and their CPU time.
+#ifndef __SANITIZE_ADDRESS__
   if (worst > 50.0 && own <= 50.0 && meter.knowsWaits())
     QEXPECT_FAIL("", "over 50 ms only while the GUI thread waited for a core (machine oversubscribed)", Continue);
   QVERIFY2(worst <= 50.0, qPrintable(QString("event loop stalled %1 ms").arg(worst)));
   QVERIFY2(own <= 50.0, qPrintable(QString("event loop stalled %1 ms, not waiting for a core").arg(own)));
+#else
+  // ASan + UBSan build (scripts/ci-sanitizers.sh): instrumented code runs several times
+  // slower, so the stall is printed above, not judged; the rest of the test still runs.
+#endif
   // Several at once: at least as many as the pool's idealThreadCount. (A job still
   // shows "running" while its results are stored off the GUI thread, when the pool
   // may already have started the next one, so the count shown can be one more.)
