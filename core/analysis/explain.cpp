@@ -758,9 +758,10 @@ void refine(Fitter& f, FitResult& fr, int maxIter) {
 
 // ---------------------------------------------------------------- spectra
 
-// x with every frequency farther than halfWidth from f removed (FFT of the
-// record), and the bins at the crank harmonics fh, 2 fh, ... too unless f is one.
-std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, double halfWidth, double fh) {
+// x with every frequency farther than halfWidth from f + k fh (|k| <= sidebands)
+// removed (FFT of the record), and the bins at the crank harmonics fh, 2 fh, ...
+// too unless f is one.
+std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, double halfWidth, double fh, int sidebands) {
   const int n = static_cast<int>(x.size());
   if (n < 2) return x;
   auto X = rfft(x);
@@ -768,7 +769,8 @@ std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, 
   const double offHarmonic = std::abs(f / fh - std::round(f / fh)) * fh;
   for (std::size_t j = 0; j < X.size(); ++j) {
     const double fj = j * df, dh = std::abs(fj / fh - std::round(fj / fh)) * fh;
-    if (std::abs(fj - f) > std::max(halfWidth, df) || (offHarmonic > df && dh < 0.5 * df)) X[j] = 0;
+    const double k = std::clamp(std::round((fj - f) / fh), -double(sidebands), double(sidebands));
+    if (std::abs(fj - f - k * fh) > std::max(halfWidth, df) || (offHarmonic > df && dh < 0.5 * df)) X[j] = 0;
   }
   return detail::irfft(std::move(X), n);
 }
@@ -1349,7 +1351,9 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   }
   // scores of every candidate id (refined, else screened)
   std::map<std::string, CandidateScore> scores;
-  std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but below the model-form floor
+  std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but refused (why)
+  const double msRawNominal = Analysis::meanSquare(A.rawResidual(nominal, shift0));
+  auto rawMs = [&](const Eval& e) { return Analysis::meanSquare(A.rawResidual(e.sim, e.shift)); };
   auto scoreOf = [&](const FitResult& fr, double chi2, bool isRef) {
     CandidateScore c;
     c.id = fr.spec.v[0]->id;
@@ -1362,17 +1366,23 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     // An effect must change the cycle-averaged prediction by more than the
     // plausible variations of the uncertain parameters do: below the model-form
     // floor its improvement cannot be told from the model's own uncertainty.
-    // An effect must change the cycle-averaged prediction by more than the
-    // plausible variations of the uncertain parameters do: below the model-form
-    // floor its improvement cannot be told from the model's own uncertainty.
     if (c.significant && fr.eval && fr.eval->ok) {
       const double after = cycleRms(fr.eval->sim.S, fr.eval->shift);
       const double gain2 = rep.cycle_rms_before_mps2 * rep.cycle_rms_before_mps2 - after * after;
       if (!(gain2 > model2)) {
         c.significant = false;
-        belowFloor.push_back(c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") + " improves the cycle-averaged residual by " +
+        belowFloor.push_back("refused (below the model-form floor): " + c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") +
+                             " improves the cycle-averaged residual by " +
                              fmtNum(std::sqrt(std::max(0.0, gain2)), 3) + " m/s^2 RMS, below the model-form floor " +
                              fmtNum(std::sqrt(model2), 3) + " m/s^2");
+      }
+      // Nor may it make the sample-by-sample residual worse: a fit to the
+      // robust features that the time series contradicts has found something
+      // else in them (another effect's leakage, the sliding it changes).
+      if (c.significant && rawMs(*fr.eval) >= msRawNominal) {
+        c.significant = false;
+        belowFloor.push_back("refused: " + c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") +
+                             " improves the cycle-averaged residual but makes the residual of all samples worse");
       }
     }
     std::vector<double> x;
@@ -1431,9 +1441,12 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         bool aboveFloor = true;
         if (pr.eval && pr.eval->ok && best->eval && best->eval->ok) {
           const double b1 = cycleRms(best->eval->sim.S, best->eval->shift), b2 = cycleRms(pr.eval->sim.S, pr.eval->shift);
-          aboveFloor = b1 * b1 - b2 * b2 > model2;
+          const bool floorOk = b1 * b1 - b2 * b2 > model2, rawOk = rawMs(*pr.eval) < rawMs(*best->eval);
+          aboveFloor = floorOk && rawOk;
           if (!aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0)
-            belowFloor.push_back(pr.spec.name() + ": the second effect improves the cycle-averaged residual by less than the model-form floor");
+            belowFloor.push_back(!floorOk ? "refused (below the model-form floor): " + pr.spec.name() +
+                                                ": the second effect improves the cycle-averaged residual by less than the model-form floor"
+                                          : "refused: " + pr.spec.name() + ": the second effect makes the residual of all samples worse");
         }
         if (aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0 && (!bestPair || pr.chi2 < bestPair->chi2)) bestPair = &pr;
       }
@@ -1564,12 +1577,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
           d0[s] = interp(L3[1].th, L3[1].s, x) - b0;
           d9[s] = interp(L3[2].th, L3[2].s, x) - b0;
         }
-        // Only the response at the tone, off the crank harmonics: with a
-        // clearance joint the base motion also moves the sliding in the socket,
-        // whose phase no model predicts; that part of the difference is not the
-        // vibration's signature.
-        d0 = bandpass(d0, A.fs_, tone.f, 3.0 * df, A.fcrank_);
-        d9 = bandpass(d9, A.fs_, tone.f, 3.0 * df, A.fcrank_);
+        // Only the response at the tone and at its sidebands f +- k fcrank,
+        // off the crank harmonics: with a clearance joint the mechanism's
+        // response to the base motion changes with the crank angle, so it is
+        // modulated by the crank harmonics; the rest of the difference is the
+        // sliding the base motion moves, whose phase no model predicts.
+        // Four sidebands: on Scheme 2 they hold about half the response.
+        d0 = bandpass(d0, A.fs_, tone.f, 3.0 * df, A.fcrank_, 4);
+        d9 = bandpass(d9, A.fs_, tone.f, 3.0 * df, A.fcrank_, 4);
         for (std::size_t s = 0; s < n; ++s) {
           G(0, 0) += d0[s] * d0[s], G(0, 1) += d0[s] * d9[s], G(1, 1) += d9[s] * d9[s];
           h(0) += d0[s] * rawAfter[i][s], h(1) += d9[s] * rawAfter[i][s];
@@ -1759,7 +1774,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   rep.final_patch = finalStudy;
   rep.simulations = A.sims_;
   rep.notes.push_back("model-form floor from " + std::to_string(perts.size()) + " plausible variations of the uncertain parameters");
-  for (const auto& b : belowFloor) rep.notes.push_back("refused (below the model-form floor): " + b);
+  for (const auto& b : belowFloor) rep.notes.push_back(b);
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rep;
 }

@@ -45,14 +45,14 @@ class TestAnalysisScheme2More : public QObject {
     const auto* f = findEffect(r.report, "base_vibration");
     QVERIFY(f);
     QVERIFY(std::abs(param(*f, "frequency_hz") - 23.7) < 0.05);
-    // Known limitation: the base motion also changes the ball's sliding in the
-    // socket. The crank-synchronous stage (fitted before the base vibration,
-    // without it) attributes that change to a synchronous effect, and the
-    // vibration's amplitude comes out about 45 % high.
-    QEXPECT_FAIL("", "base vibration amplitude on Scheme 2 biased by the sliding it changes (open)", Continue);
     QVERIFY(std::abs(param(*f, "acceleration_amplitude_mps2") - 0.08) < 0.012);
-    QEXPECT_FAIL("", "the sliding changed by the base motion is attributed to a synchronous effect (open)", Continue);
+    // The base motion also moves the ball's sliding in the socket, which
+    // changes the cycle-averaged response a little: no synchronous effect may
+    // take that for itself (it makes the residual of all samples worse).
     QCOMPARE(r.report.effects.size(), std::size_t(1));
+    // The mechanism's response to the base motion is modulated by the crank
+    // angle: its sidebands at 23.7 +- k Hz are the vibration's, not unexplained.
+    for (const auto& u : r.report.unexplained) QVERIFY2(std::abs(u.frequency_hz - 23.7) > 5.0, u.description.c_str());
   }
   void componentThatIsNoneOfThem() {
     auto drift = [](int trial, double t) { return 0.08 * std::sin(2 * M_PI * 0.3 * t + 2.1 * trial + 0.4); };
