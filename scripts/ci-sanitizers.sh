@@ -38,8 +38,9 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_supp
 export JW_ROBUSTNESS_STUDIES=${JW_ROBUSTNESS_STUDIES:-100}
 export QTEST_FUNCTION_TIMEOUT=${QTEST_FUNCTION_TIMEOUT:-1200000}
 status=0
-# -LE long: the Scheme 2 loop-closure tests (a minute each in Release, many
-# under ASan) run in the Release suite only.
+# The Scheme 2 loop-closure tests (label long: a minute each in Release, many
+# under ASan) are not built here (tests/CMakeLists.txt); -LE long in case an
+# older build directory has them.
 ctest --test-dir "$B" --output-on-failure -j2 -LE long ${JW_ASAN_CTEST_ARGS:-} || status=$?
 echo "ci-sanitizers: ctest in $(( $(date +%s) - built )) s, total $(( $(date +%s) - start )) s"
 exit $status

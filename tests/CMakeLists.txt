@@ -11,8 +11,8 @@ set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
 # The loop-closure tests on the clearance scheme (Scheme 2) take about a
-# minute each: they run in the default suite with the label "long" (the
-# sanitizer build leaves them out with ctest -LE long).
+# minute each: they run in the default suite with the label "long"; the
+# sanitizer build (many times slower) does not build them.
 
 # jw_add_tests(<folder> <libs...>): every <folder>/test_*.cpp becomes a test named <folder>_<file>.
 function(jw_add_tests folder)
@@ -20,6 +20,9 @@ function(jw_add_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   foreach(src ${sources})
     get_filename_component(stem ${src} NAME_WE)
+    if(JW_SANITIZE AND stem MATCHES "^test_analysis_scheme2")
+      continue()
+    endif()
     set(name ${folder}_${stem})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE ${libs} Qt6::Test)
