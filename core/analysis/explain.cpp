@@ -776,8 +776,11 @@ std::vector<double> bandpass(const std::vector<double>& x, double fs, double f, 
 }
 
 // Amplitude of the part of a simulated response that does not repeat from
-// revolution to revolution, within +-halfWidth of f (an equivalent sinusoid).
-double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth) {
+// revolution to revolution (an equivalent sinusoid over a band +-halfWidth
+// wide): the largest such band within +-search of f. The non-synchronous
+// content of impacts and sliding in a clearance joint moves in frequency with
+// the parameters, so a peak of it need not sit where the measurement has one.
+double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth, double search) {
   if (sim.t.size() < 16 || sim.th.size() != sim.s.size()) return 0.0;
   const auto cs = signal::resampleOnCrankAngle(sim.th, sim.s, N);
   if (cs.cycles.size() < 2) return 0.0;
@@ -792,10 +795,16 @@ double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth
   }
   const auto X = rfft(x);
   const double dfs = (x.size() - 1) / (sim.t.back() - sim.t.front()) / x.size();
-  double ms = 0;
-  for (std::size_t j = 1; j < X.size(); ++j)
-    if (std::abs(j * dfs - f) <= std::max(halfWidth, 2 * dfs)) ms += 2.0 * std::norm(X[j]);
-  return std::sqrt(2.0 * ms);
+  const double hw = std::max(halfWidth, 2 * dfs);
+  double best = 0;
+  for (double fc = f - search; fc <= f + search + 0.5 * dfs; fc += dfs) {
+    double ms = 0;
+    for (std::size_t j = std::max<std::size_t>(1, static_cast<std::size_t>(std::max(0.0, (fc - hw) / dfs)));
+         j < X.size() && j * dfs <= fc + hw; ++j)
+      if (std::abs(j * dfs - fc) <= hw) ms += 2.0 * std::norm(X[j]);
+    best = std::max(best, ms);
+  }
+  return std::sqrt(2.0 * best);
 }
 
 struct Tone {
@@ -1538,10 +1547,10 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       // A tone that the fitted model itself produces (the cycle-to-cycle
       // variation of the sliding in a clearance joint is not synchronous with
       // the crank) is the mechanism's own response, not a vibrating platform.
-      const double ownAmp = nonSynchronousAmplitude(*ownLong, N, tone.f, 3.0 * df);
+      const double ownAmp = nonSynchronousAmplitude(*ownLong, N, tone.f, 3.0 * df, 0.05 * tone.f);
       if (ownAmp >= 0.5 * tone.amp) {
         rep.notes.push_back("tone at " + fmtNum(tone.f, 4) + " Hz (" + fmtNum(tone.amp, 3) +
-                            " m/s^2): the model's own response has it too (" + fmtNum(ownAmp, 3) +
+                            " m/s^2): the model's own response has as much within 5 % of it (" + fmtNum(ownAmp, 3) +
                             " m/s^2 not synchronous with the crank over " + std::to_string(maxC + 1) +
                             " simulated revolutions): not a base vibration");
         continue;
