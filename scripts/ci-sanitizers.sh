@@ -11,12 +11,11 @@
 #                        their tests only)
 #   JW_ASAN_DISPLAY      X display of the GUI tests' Xvfb (default :88, not the
 #                        Release suite's :87, so both suites can run at once)
-# Measured on this machine (2 cores, Debian 12, 2026-12-13): a clean build
-# takes 1770 s of CPU (26 min wall under a load of 4-5 from other work, about
-# 15 min on two free cores); ctest 580 s wall on two free cores (52 tests, GUI
-# included; the Scheme 2 loop-closure tests, label long, are left to the
-# Release suite). Instrumented code runs 10-30x slower than Release on the
-# Eigen-heavy engine, hence the smaller counts below.
+# Measured on this machine (2 idle cores, Debian 12, 2026-12-13, fresh clone):
+# build 874 s, ctest 489 s (52 tests, GUI included; the Scheme 1 and 2
+# loop-closure tests, label long, are left to the Release suite).
+# Instrumented code runs 10-30x slower than Release on the Eigen-heavy engine,
+# hence the smaller counts below.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${JW_ASAN_BUILD:-build-asan}
