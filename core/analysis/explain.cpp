@@ -1361,8 +1361,9 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   // scores of every candidate id (refined, else screened)
   std::map<std::string, CandidateScore> scores;
   std::vector<std::string> belowFloor;  // significant by the likelihood ratio, but refused (why)
-  const double msRawNominal = Analysis::meanSquare(A.rawResidual(nominal, shift0));
+  // mean square of the residual of all samples: nominal, and for a fit
   auto rawMs = [&](const Eval& e) { return Analysis::meanSquare(A.rawResidual(e.sim, e.shift)); };
+  const double msBefore = Analysis::meanSquare(A.rawResidual(nominal, shift0));
   auto scoreOf = [&](const FitResult& fr, double chi2, bool isRef) {
     CandidateScore c;
     c.id = fr.spec.v[0]->id;
@@ -1388,7 +1389,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       // Nor may it make the sample-by-sample residual worse: a fit to the
       // robust features that the time series contradicts has found something
       // else in them (another effect's leakage, the sliding it changes).
-      if (c.significant && rawMs(*fr.eval) >= msRawNominal) {
+      if (c.significant && rawMs(*fr.eval) >= msBefore) {
         c.significant = false;
         belowFloor.push_back("refused: " + c.id + (c.variant.empty() ? "" : " (" + c.variant + ")") +
                              " improves the cycle-averaged residual but makes the residual of all samples worse");
@@ -1444,13 +1445,14 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         A.log("explain: fitted " + fr.spec.name() + ": chi2 " + fmtNum(best->chi2, 6) + " -> " + fmtNum(fr.chi2, 6));
         if (fr.ok && fr.refined) pairs.push_back(fr);
       }
+      const double msBest = best->eval && best->eval->ok ? rawMs(*best->eval) : 0.0;
       for (auto& pr : pairs) {
         const int k2 = static_cast<int>(pr.spec.v[1]->params.size()) + (pr.spec.v[1]->id == "drive_speed_ripple" ? 1 : 0);
         const double d = best->chi2 - pr.chi2;
         bool aboveFloor = true;
         if (pr.eval && pr.eval->ok && best->eval && best->eval->ok) {
           const double b1 = cycleRms(best->eval->sim.S, best->eval->shift), b2 = cycleRms(pr.eval->sim.S, pr.eval->shift);
-          const bool floorOk = b1 * b1 - b2 * b2 > model2, rawOk = rawMs(*pr.eval) < rawMs(*best->eval);
+          const bool floorOk = b1 * b1 - b2 * b2 > model2, rawOk = rawMs(*pr.eval) < msBest;
           aboveFloor = floorOk && rawOk;
           if (!aboveFloor && chi2Survival(k2, d) < alphaC && bicGain(d, k2) > 0)
             belowFloor.push_back(!floorOk ? "refused (below the model-form floor): " + pr.spec.name() +
@@ -1480,9 +1482,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     rep.chi2_after = rep.chi2_before;
   }
   rep.cycle_rms_after_mps2 = cycleRms(finalSim.S, finalShift);
-  auto rawBefore = A.rawResidual(nominal, shift0);
   auto rawAfter = A.rawResidual(finalSim, finalShift);
-  const double msBefore = Analysis::meanSquare(rawBefore);
   double msAfter = Analysis::meanSquare(rawAfter);
 
   // explained fractions of the synchronous effects (of the excess over the noise floor)
@@ -1508,7 +1508,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
         // the first effect alone: its single fit
         for (const auto& fr : refined)
           if (fr.spec.v[0] == v && fr.eval && fr.eval->ok) {
-            msThis = Analysis::meanSquare(A.rawResidual(fr.eval->sim, fr.eval->shift));
+            msThis = rawMs(*fr.eval);
             fe.delta_chi2 = rep.chi2_before - fr.chi2;
           }
       } else if (i == 1) {
