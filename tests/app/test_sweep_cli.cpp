@@ -218,7 +218,8 @@ void TestSweepCli::mpiKilledWorkerLosesNothingDuplicatesNothing() {
   const int n = 12;
   const QString sweep = writeSweep(dir, n, false), project = dir.filePath("p.jwdb");
   // Rank 0 only coordinates; rank 1 (which holds two runs: one computing, one queued) dies when it
-  // receives its 3rd run, i.e. after finishing its 1st: runs 2 and 3 of rank 1 are lost; rank 2 carries on.
+  // receives its 3rd run. By then it has finished its 1st, and perhaps its 2nd too (it then asked for a
+  // 4th, which rank 0 handed out): rank 2 carries on.
   const Ran r = run(mpirun(), {"--oversubscribe", "--enable-recovery", "-n", "3", kCli, "sweep", sweep, "--project", project,
                                "--mpi", "--jobs", "0", "--heartbeat", "0.3", "--worker-timeout", "3"},
                     {"JW_SWEEP_TEST_KILL_RANK=1", "JW_SWEEP_TEST_KILL_AT_TASK=3"});
@@ -226,14 +227,18 @@ void TestSweepCli::mpiKilledWorkerLosesNothingDuplicatesNothing() {
   QVERIFY2(r.out.contains(QString("%1/%1 done, 0 failed").arg(n)), qPrintable(r.out + r.err));
   checkComplete(project, n);
   auto p = jw::db::Project::open(project);
-  // Rank 1 held one or two runs when it died (the second may have finished just before): each of them
-  // was handed out again exactly once, to rank 2, and no other run was handed out twice.
+  // Every run rank 1 held when it died was handed out again exactly once, to rank 2, and no other run was
+  // handed out twice.
   const int reissued = int(r.err.count("handed out again"));
   QVERIFY2(reissued == 1 || reissued == 2, qPrintable(r.err));
   QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2"), reissued);
   QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 1"), n - reissued);
   QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE attempts = 2 AND worker = 'rank 2'"), reissued);
-  QCOMPARE(scalar(*p, "SELECT count(*) FROM sweep_runs WHERE worker = 'rank 1'"), 3 - reissued);  // finished before it died
+  // Rank 1 finished its 1st run and perhaps its 2nd; with the runs it lost, it was given 3 (or 4, see above).
+  const int finishedByRankOne = scalar(*p, "SELECT count(*) FROM sweep_runs WHERE worker = 'rank 1'");
+  QVERIFY2(finishedByRankOne == 1 || finishedByRankOne == 2, qPrintable(QString::number(finishedByRankOne)));
+  const int givenToRankOne = finishedByRankOne + reissued;
+  QVERIFY2(givenToRankOne == 3 || givenToRankOne == 4, qPrintable(QString::number(givenToRankOne)));
 }
 
 QTEST_GUILESS_MAIN(TestSweepCli)
