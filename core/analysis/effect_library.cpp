@@ -34,8 +34,6 @@ bool clearanceActive(const json& s) {
   return false;
 }
 
-std::string sensorBody(const json& s) { return s.contains("sensor") ? s["sensor"].value("body", "") : ""; }
-
 }  // namespace
 
 std::vector<EffectVariant> effectLibrary(const json& s, double crank_hz, double fs) {
@@ -84,7 +82,7 @@ std::vector<EffectVariant> effectLibrary(const json& s, double crank_hz, double 
   if (s.contains("bodies") && clearanceActive(s)) {
     // With a prescribed crank and ideal joints the slider kinematics do not
     // depend on any mass: the effect exists only with clearance.
-    for (const std::string b : {std::string("slider"), std::string("rod")}) {
+    for (const std::string& b : {std::string("slider"), std::string("rod")}) {
       if (!s["bodies"].contains(b)) continue;
       const double m = s["bodies"][b].value("mass_kg", 1.0);
       EffectVariant v{"mass_error", b, {}, {}, true};
@@ -176,38 +174,38 @@ std::vector<Perturbation> modelFormPerturbations(const json& s) {
       if (j.contains("radial_clearance_m")) {
         json t = s;
         t["joints"][k]["radial_clearance_m"] = j["radial_clearance_m"].get<double>() * 1.04;
-        out.push_back({"joint " + k + " clearance +4 %", t});
+        out.push_back({"joint " + k + " clearance +4 %", t, ""});
       }
       if (j.contains("friction") && j["friction"].contains("coefficient")) {
         json t = s;
         t["joints"][k]["friction"]["coefficient"] = j["friction"]["coefficient"].get<double>() + 0.015;
-        out.push_back({"joint " + k + " friction coefficient +0.015", t});
+        out.push_back({"joint " + k + " friction coefficient +0.015", t, ""});
       }
       if (j.contains("contact") && j["contact"].contains("restitution")) {
         json t = s;
         t["joints"][k]["contact"]["restitution"] = std::max(0.05, j["contact"]["restitution"].get<double>() - 0.02);
-        out.push_back({"joint " + k + " restitution -0.02", t});
+        out.push_back({"joint " + k + " restitution -0.02", t, ""});
       }
     }
   if (s.contains("bodies") && clearanceActive(s))
     for (auto it = s["bodies"].begin(); it != s["bodies"].end(); ++it) {
       json t = s;
       t["bodies"][it.key()]["mass_kg"] = it.value()["mass_kg"].get<double>() * 1.01;
-      out.push_back({it.key() + " mass +1 %", t});
+      out.push_back({it.key() + " mass +1 %", t, "mass_error/" + it.key()});
     }
   if (isRssp(s)) {
     auto g0 = study::readRsspAssembly(s);
     auto g = g0;
     g.crank_length_m += 0.05e-3;
-    out.push_back({"crank length +0.05 mm (drawing tolerance)", study::applyRsspAssembly(s, g)});
+    out.push_back({"crank length +0.05 mm (drawing tolerance)", study::applyRsspAssembly(s, g), "geometry_error/crank_length"});
     g = g0;
     g.rod_length_m += 0.1e-3;
-    out.push_back({"rod length +0.1 mm (drawing tolerance)", study::applyRsspAssembly(s, g)});
+    out.push_back({"rod length +0.1 mm (drawing tolerance)", study::applyRsspAssembly(s, g), "geometry_error/rod_length"});
   }
   if (s.contains("solver") && s["solver"].contains("relative_tolerance")) {
     json t = s;
     t["solver"]["relative_tolerance"] = s["solver"]["relative_tolerance"].get<double>() * 10.0;
-    out.push_back({"solver tolerance x10", t});
+    out.push_back({"solver tolerance x10", t, ""});
   }
   return out;
 }

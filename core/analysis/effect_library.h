@@ -41,6 +41,7 @@ nlohmann::json effectParametersJson(const EffectVariant& v, const std::vector<do
 struct Perturbation {
   std::string description;
   nlohmann::json study;
+  std::string same_as;  // "id/variant" of the effect that varies this very parameter (its fit absorbs it), or empty
 };
 std::vector<Perturbation> modelFormPerturbations(const nlohmann::json& study);
 

@@ -102,6 +102,9 @@ using detail::rfft;
 
 namespace {
 
+// The phase-locked fit is kept when its chi^2 per degree of freedom is at most this.
+constexpr double kLockChi2PerDof = 2.0;
+
 double chi2Quantile(double dof, double p) {
   boost::math::chi_squared d(std::max(dof, 1e-3));
   return boost::math::quantile(d, p);
@@ -316,6 +319,13 @@ class Analysis {
   // false: an incoherent band too close to the Nyquist frequency to compare (the
   // resampling of the measurement on the crank angle attenuates it, the simulation not)
   std::vector<char> envUsed_;
+  // per harmonic: 1/(noise + simulated cycle-to-cycle variance), 0 where not
+  // compared (no noise estimate, or too close to the Nyquist frequency)
+  std::vector<double> lockW2_;
+  // Each plausible variation's change of the whitened residual (whitened(perturbed) - whitened(nominal)) and the
+  // effect that varies that very parameter ("id/variant", or empty): propagated through a fit, the systematic
+  // part of its parameters' uncertainty.
+  std::vector<std::pair<std::vector<double>, std::string>> pertDeltas_;
   std::atomic<int> sims_{0};
   std::vector<std::string> notes_;
 
@@ -409,6 +419,34 @@ class Analysis {
       }
     }
     return r;
+  }
+  // Whitened residual of every crank harmonic, phase included, against the
+  // noise alone (no model-form allowance): the residual of a model that
+  // reproduces the measured response sample by sample.
+  std::vector<double> lockResidual(const std::vector<cd>& S, double* shiftOut = nullptr) const {
+    const double d = phaseFree_ ? bestShift(M_, S, lockW2_) : 0.0;
+    if (shiftOut) *shiftOut = d;
+    std::vector<double> r;
+    for (int k = 0; k <= N_ / 2; ++k) {
+      if (!(lockW2_[k] > 0)) continue;
+      const cd R = M_[k] - S[k] * std::polar(1.0, k * d);
+      const double w = std::sqrt(lockW2_[k] * elemFactor(k));
+      r.push_back(w * R.real());
+      if (k != 0 && 2 * k != N_) r.push_back(w * R.imag());
+    }
+    return r;
+  }
+  // chi^2 of band b's harmonics in lockResidual, and its degrees of freedom.
+  double lockChi2(const std::vector<cd>& S, int b, int* dof) const {
+    const double d = phaseFree_ ? bestShift(M_, S, lockW2_) : 0.0;
+    double c2 = 0;
+    *dof = 0;
+    for (int k : bandKs_[b]) {
+      if (!(lockW2_[k] > 0)) continue;
+      c2 += elemFactor(k) * std::norm(M_[k] - S[k] * std::polar(1.0, k * d)) * lockW2_[k];
+      *dof += (k == 0 || 2 * k == N_) ? 1 : 2;
+    }
+    return c2;
   }
   // Mean-square content of band b of harmonics S (one revolution).
   double bandPower(const std::vector<cd>& S, int b) const {
@@ -522,6 +560,8 @@ class Fitter {
   Analysis& A;
   json start_;  // the study the spec is applied to
   std::map<std::pair<std::string, std::vector<long long>>, Eval> memo;
+  bool lock = false;    // residual: lockResidual (every harmonic against the noise) instead of whitened
+  double fdStep = 1.0;  // finite-difference step, in scale units
 
   json studyFor(const Spec& sp, const std::vector<double>& z) const {
     json s = start_;
@@ -558,7 +598,7 @@ class Fitter {
         Eval e;
         e.ok = sims[i].ok;
         if (e.ok) {
-          e.r = A.whitened(sims[i].S, &e.shift);
+          e.r = lock ? A.lockResidual(sims[i].S, &e.shift) : A.whitened(sims[i].S, &e.shift);
           e.chi2 = Analysis::sumsq(e.r);
         }
         e.sim = std::move(sims[i]);
@@ -578,8 +618,8 @@ class Fitter {
     std::vector<double> h(p);
     for (int j = 0; j < p; ++j) {
       auto zz = z;
-      h[j] = (z[j] + 1.0 <= hi[j]) ? 1.0 : -1.0;
-      if (h[j] < 0 && z[j] - 1.0 < lo[j]) h[j] = 0.5 * (hi[j] - lo[j]);
+      h[j] = (z[j] + fdStep <= hi[j]) ? fdStep : -fdStep;
+      if (h[j] < 0 && z[j] - fdStep < lo[j]) h[j] = 0.5 * (hi[j] - lo[j]);
       zz[j] += h[j];
       pts.push_back(zz);
     }
@@ -707,7 +747,22 @@ FitResult screen(Fitter& f, const Spec& sp, std::vector<double> z0, const std::v
   return fr;
 }
 
-void refine(Fitter& f, FitResult& fr, int maxIter) {
+// Stops a fit whose chi^2 is still above a limit after three iterations (a
+// phase-lock attempt that is not converging onto the noise).
+class StopAbove : public ceres::IterationCallback {
+ public:
+  StopAbove(const Analysis& a, double chi2Limit) : A(a), limit_(chi2Limit) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    A.log("explain:   iteration " + std::to_string(s.iteration) + ": chi2 " + fmtNum(2.0 * s.cost, 6));
+    return s.iteration >= 3 && 2.0 * s.cost > limit_ ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const Analysis& A;
+  double limit_;
+};
+
+void refine(Fitter& f, FitResult& fr, int maxIter, ceres::IterationCallback* stop = nullptr) {
   std::vector<double> lo, hi;
   bounds(fr.spec, lo, hi);
   const int p = fr.spec.nparams();
@@ -729,8 +784,10 @@ void refine(Fitter& f, FitResult& fr, int maxIter) {
   so.parameter_tolerance = 1e-4;
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
+  if (stop) so.callbacks.push_back(stop);
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
+  if (sum.termination_type == ceres::USER_FAILURE) return;
   const Eval* e = f.evaluate(fr.spec, {z})[0];
   if (!e->ok) return;
   fr.z = z;
@@ -747,7 +804,21 @@ void refine(Fitter& f, FitResult& fr, int maxIter) {
   if (f.jacobian(fr.spec, z, lo, hi, J, &b)) {
     const double dof = std::max(1.0, static_cast<double>(J.rows() - p));
     const double s2 = std::max(1.0, fr.chi2 / dof);
-    Eigen::MatrixXd cov = (J.transpose() * J + 1e-12 * Eigen::MatrixXd::Identity(p, p)).inverse() * s2;
+    const Eigen::MatrixXd JtJinv = (J.transpose() * J + 1e-12 * Eigen::MatrixXd::Identity(p, p)).inverse();
+    Eigen::MatrixXd cov = JtJinv * s2;
+    // The plausible variations of the parameters not fitted move the solution
+    // systematically (they act on every band at once, unlike noise): each
+    // one's linearised shift of the fit adds to the covariance. A variation of
+    // a fitted parameter itself is absorbed by the fit and left out.
+    if (!f.lock) {
+      std::set<std::string> fitted;
+      for (const auto* v : fr.spec.v) fitted.insert(v->id + "/" + v->variant);
+      for (const auto& [d, sameAs] : f.A.pertDeltas_) {
+        if (fitted.count(sameAs) || static_cast<int>(d.size()) != J.rows()) continue;
+        const Eigen::VectorXd dz = JtJinv * (J.transpose() * Eigen::Map<const Eigen::VectorXd>(d.data(), d.size()));
+        cov += dz * dz.transpose();
+      }
+    }
     for (int j = 0; j < p; ++j) {
       const auto& prm = fr.spec.param(j);
       const double sz = std::sqrt(std::max(0.0, cov(j, j)));
@@ -1067,6 +1138,11 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     model2 += A.elemFactor(k) * A.modelVar_[k];
     pred2 += A.elemFactor(k) * A.predVar_[k];
   }
+  A.lockW2_.assign(K, 0.0);
+  for (int k = 0; k < K; ++k) {
+    const double var = A.noiseVar_[k] + A.predVar_[k];
+    if (var > 0 && k * A.fcrank_ <= 0.4 * A.fs_) A.lockW2_[k] = 1.0 / var;
+  }
   // ---- phase-coherent bands and the envelope of the others
   {
     if (bandNoiseTT.empty()) bandNoiseTT = bandNoise;
@@ -1141,6 +1217,12 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   // ---- the nominal residual
   double shift0 = 0;
   const auto r0 = A.whitened(nominal.S, &shift0);
+  for (std::size_t j = 0; j < psims.size(); ++j) {
+    if (!psims[j].ok) continue;
+    auto d = A.whitened(psims[j].S);
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] -= r0[i];
+    A.pertDeltas_.push_back({std::move(d), perts[j].same_as});
+  }
   rep.chi2_before = Analysis::sumsq(r0);
   const double nEl = static_cast<double>(r0.size());
   const double lnN = std::log(nEl);
@@ -1465,18 +1547,49 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       finalFit.eval = nullptr;  // owned by f2
     }
   }
+  // ---- phase lock: a deterministic model with the right parameters reproduces
+  // the response sample by sample (the spec's reference cycle: converged runs
+  // agree to 1e-5 m/s^2), phase included, where the robust features above only
+  // bracket the parameters. Refit on every crank harmonic against the noise
+  // alone, from the robust solution, and keep it only if it locks on: the
+  // cycle average then matches to within the noise, which no wrong parameter
+  // set does over thousands of samples.
+  Fitter fx(A, base);  // the chosen effects at their robust fit
+  const Eval* robust = haveFinal ? fx.evaluate(finalFit.spec, {finalFit.z})[0] : nullptr;
+  bool phaseLocked = false;
+  Sim lockedSim;
+  if (haveFinal && robust->ok && options.lock_iterations > 0) {
+    Fitter fl(A, base);
+    fl.lock = true;
+    fl.fdStep = 0.02;
+    FitResult lk = finalFit;
+    lk.refined = false;
+    const Eval* start = fl.evaluate(lk.spec, {lk.z})[0];
+    const double dof = start->ok ? std::max<double>(1.0, static_cast<double>(start->r.size()) - lk.spec.nparams()) : 1.0;
+    StopAbove stop(A, 10.0 * kLockChi2PerDof * dof);
+    if (start->ok) refine(fl, lk, options.lock_iterations, &stop);
+    phaseLocked = lk.refined && lk.eval && lk.eval->ok && lk.chi2 <= kLockChi2PerDof * dof && rawMs(*lk.eval) < rawMs(*robust);
+    A.log("explain: phase lock " + lk.spec.name() + ": " +
+          (lk.refined ? "chi2/dof " + fmtNum(lk.chi2 / dof, 4) : std::string("stopped")) + (phaseLocked ? ", locked" : ", not locked"));
+    if (phaseLocked) {
+      lockedSim = lk.eval->sim;
+      finalFit.z = lk.z;
+      finalFit.x = lk.x;
+      finalFit.sx = lk.sx;
+      rep.notes.push_back("phase-locked: with the fitted parameters the model reproduces every crank harmonic, phase "
+                          "included, to within the noise (chi2/dof " + fmtNum(lk.chi2 / dof, 3) +
+                          "); the parameters and their uncertainty are from that fit");
+    }
+  }
   // ---- final synchronous model and its raw residual
   Sim finalSim = nominal;
   double finalShift = shift0;
   json finalStudy = base;
   if (haveFinal) {
-    Fitter fx(A, base);
     finalStudy = fx.studyFor(finalFit.spec, finalFit.z);
-    const Eval* e = fx.evaluate(finalFit.spec, {finalFit.z})[0];
-    if (e->ok) {
-      finalSim = e->sim;
-      finalShift = e->shift;
-      rep.chi2_after = e->chi2;
+    if (phaseLocked || robust->ok) {
+      finalSim = phaseLocked ? lockedSim : robust->sim;
+      rep.chi2_after = Analysis::sumsq(A.whitened(finalSim.S, &finalShift));
     }
   } else {
     rep.chi2_after = rep.chi2_before;
@@ -1744,6 +1857,11 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
       if (A.coherent_[b] || !A.envUsed_[b]) continue;
       const double z = A.envelopeResidual(finalSim.S, b) / A.envSigma_[b];
       if (z * z < q1) continue;
+      if (phaseLocked) {  // the phase-locked comparison of the band's harmonics is the sharper test
+        int dofB = 0;
+        const double c2 = A.lockChi2(finalSim.S, b, &dofB);
+        if (dofB > 0 && chi2Survival(dofB, c2) >= options.alpha / nb) continue;
+      }
       const double meas = std::sqrt(A.envMeas_[b]), sim = std::sqrt(A.bandPower(finalSim.S, b) + A.envNoise_[b]);
       Unexplained ue;
       ue.frequency_hz = 0.5 * (A.bandKs_[b].front() + A.bandKs_[b].back()) * A.fcrank_;
@@ -1842,7 +1960,7 @@ std::string ExplainReport::summary() const {
   }
   for (const auto& u : unexplained) os << "Unexplained: " << u.description << "\n";
   for (const auto& n : notes)
-    if (n.rfind("refused", 0) == 0) os << "Note: " << n << "\n";
+    if (n.rfind("refused", 0) == 0 || n.rfind("phase-locked", 0) == 0) os << "Note: " << n << "\n";
   os << "Candidates (BIC gain, p-value):\n";
   for (const auto& c : candidates)
     os << "  " << std::left << std::setw(20) << c.id << std::setw(16) << c.variant << std::right << std::setw(12) << c.score

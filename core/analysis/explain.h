@@ -19,6 +19,9 @@
 //     likelihood-ratio test (Bonferroni over the candidates) and BIC, at most
 //     two effects together, plus base vibration from significant non-harmonic
 //     tones;
+//     the parameters' uncertainty includes the plausible variations'
+//     propagated through the fit; a fit whose model reproduces the trials
+//     sample by sample is refined on every harmonic, phase included (phase lock);
 //  5. reports the error before and after, the chosen effects with parameters and
 //     uncertainty, the evidence, the runner-up candidates, and what no candidate
 //     explains.
@@ -50,6 +53,7 @@ struct ExplainOptions {
   double alpha = 0.01;      // family-wise significance level of every decision
   int refine_top = 3;       // candidates refined by the nonlinear fit after the linearised screening
   int max_iterations = 8;   // Levenberg-Marquardt iterations per fit
+  int lock_iterations = 6;  // of the phase-locked refit of the chosen effects (0: none)
   std::function<void(const std::string&)> log;  // progress lines
   std::function<bool()> cancelled;  // true: stop between engine runs (explain throws ExplainCancelled)
 };
