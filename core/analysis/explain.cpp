@@ -1587,7 +1587,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   json finalStudy = base;
   if (haveFinal) {
     finalStudy = fx.studyFor(finalFit.spec, finalFit.z);
-    if (phaseLocked || robust->ok) {
+    if (robust->ok) {  // (a lock starts from a robust fit that ran)
       finalSim = phaseLocked ? lockedSim : robust->sim;
       rep.chi2_after = Analysis::sumsq(A.whitened(finalSim.S, &finalShift));
     }
