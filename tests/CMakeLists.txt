@@ -2,7 +2,6 @@
 # GUI tests share an Xvfb display started by a CTest fixture, so a plain `ctest`
 # works on a machine without a display.
 set(JW_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(JW_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 set(JW_XVFB_DISPLAY ":87" CACHE STRING "X display the GUI tests' Xvfb fixture uses")
 
 add_test(NAME xvfb_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh start ${JW_XVFB_DISPLAY})
@@ -28,7 +27,6 @@ function(jw_add_tests folder)
     target_link_libraries(${name} PRIVATE ${libs} Qt6::Test)
     target_compile_definitions(${name} PRIVATE
       JW_TEST_DATA_DIR="${JW_TEST_DATA_DIR}"
-      JW_SHARED_DIR="${JW_SHARED_DIR}"
       JW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       JW_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
     set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -1,5 +1,5 @@
 #pragma once
-// The shared benchmarks' reference CSV files ('#' comments, a header, numbers),
+// The reference CSV files of tests/data/ ('#' comments, a header, numbers),
 // read with core's table parser (a ParseError naming the line on a bad file);
 // the columns by header name.
 #include <map>

@@ -1,4 +1,5 @@
-// The IFToMM spatial rigid slider-crank benchmark (shared/benchmarks/iftomm-spatial-slider-crank/):
+// The IFToMM spatial rigid slider-crank benchmark (tests/data/iftomm-spatial-slider-crank/,
+// provenance in tests/data/README.md):
 // free motion under gravity for 5 s; slider x against the project's high-precision
 // reference (match to 1e-7 m) and the published solution by M. Gonzalez (1.5e-4 m).
 #include <QtTest>
@@ -16,7 +17,7 @@ using namespace jw;
 namespace {
 
 const std::string kStudy = std::string(JW_SOURCE_DIR) + "/resources/studies/iftomm-spatial-slider-crank.json";
-const std::string kBench = std::string(JW_SHARED_DIR) + "/benchmarks/iftomm-spatial-slider-crank/";
+const std::string kBench = std::string(JW_TEST_DATA_DIR) + "/iftomm-spatial-slider-crank/";
 
 struct Series {
   std::vector<double> t, x;
@@ -78,7 +79,8 @@ class TestIftommBenchmark : public QObject {
 
   void energyIsConservedInTheFreeRun() {
     // No driver, no friction, no contact: T + V is constant; the balance residual
-    // is the whole energy error. Initial T by hand from the README's velocities:
+    // is the whole energy error. Initial T by hand from the benchmark's initial
+    // velocities (tests/data/README.md):
     // crank 1/2 1e-4 6^2 + 1/2 0.12 0.24^2 = 0.0018 + 0.003456 = 0.005256 J;
     // slider 1/2 * 2 * 0.24^2 = 0.0576 J; rod translation 1/2 * 0.5 * (0.12^2 + 0.24^2) = 0.018 J;
     // rod rotation: w = (1.92, -0.96, 0.48), axis (0.2, -0.1, -0.2)/0.3, w.x = 1.28 rad/s,

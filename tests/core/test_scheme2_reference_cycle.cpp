@@ -1,8 +1,9 @@
 // Scheme 2 (0.25 mm clearance, Hertz + Flores, Ambrosio friction) at 60 r/min:
 // one steady cycle after 3 settling cycles against the independent reference
-// cycle shared/benchmarks/rssp-scheme2-steady-cycle/reference.csv, resampled on
-// crank angle. README: match to 1e-3 m/s^2 RMS (acceleration) and 1e-2 N RMS
-// (contact force); at 60 r/min the ball never leaves the wall (force >= ~1.9 N).
+// cycle tests/data/rssp-scheme2-steady-cycle/reference.csv, resampled on crank
+// angle. Criteria (tests/data/README.md): match to 1e-3 m/s^2 RMS (acceleration)
+// and 1e-2 N RMS (contact force); at 60 r/min the ball never leaves the wall
+// (force >= ~1.9 N).
 #include <QtTest>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ using namespace jw;
 namespace {
 
 const std::string kStudy = std::string(JW_SOURCE_DIR) + "/resources/studies/rssp-reference.json";
-const std::string kRef = std::string(JW_SHARED_DIR) + "/benchmarks/rssp-scheme2-steady-cycle/reference.csv";
+const std::string kRef = std::string(JW_TEST_DATA_DIR) + "/rssp-scheme2-steady-cycle/reference.csv";
 
 struct Reference {
   std::vector<double> angle_deg, a_mps2, x_m, ideal_a_mps2, force_N;
@@ -88,7 +89,7 @@ class TestScheme2ReferenceCycle : public QObject {
   }
 
   void referenceFileMatchesItsReadme() {
-    // README: max 5.46, min -2.216, RMS 1.561 m/s^2; force between about 1.9 and 18.6 N.
+    // tests/data/README.md: max 5.46, min -2.216, RMS 1.561 m/s^2; force between about 1.9 and 18.6 N.
     const auto [mn, mx] = std::minmax_element(ref_.a_mps2.begin(), ref_.a_mps2.end());
     QVERIFY(std::abs(*mx - 5.46) < 0.01 && std::abs(*mn + 2.216) < 0.001);
     const double fmin = *std::min_element(ref_.force_N.begin(), ref_.force_N.end());
@@ -108,7 +109,7 @@ class TestScheme2ReferenceCycle : public QObject {
   }
 
   void sliderPositionMatchesReference() {
-    // Not in the README's criteria; the position is smooth, so 1e-3 m/s^2 RMS in
+    // Not among the reference's criteria (tests/data/README.md); the position is smooth, so 1e-3 m/s^2 RMS in
     // acceleration bounds it far below a micrometre.
     const double d = rmsDifference(PeriodicCurve(run_.crank_angle_deg, run_.slider_x_m), ref_.angle_deg, ref_.x_m);
     QVERIFY2(d <= 1e-7, qPrintable(QString::number(d)));
