@@ -3,7 +3,7 @@
 // jump) and writes DIR/summary.json, DIR/shell_map.csv (x_m,y_m,z_m,depth_m per
 // node, socket frame, unworn surface) and DIR/history.csv (max depth, worn volume
 // and clearance growth against cycle count). With --calibrate MEASURED.csv
-// (maximum depths by region, shared/spec/measured-data.md) it also fits the
+// (maximum depths by region, docs/measured-data.md, "Wear measurements") it also fits the
 // wear coefficient to the measured quadrant depths.
 #include <chrono>
 #include <cmath>
