@@ -27,7 +27,7 @@ qint64 createDefaultProject(const QString& path) {
   if (QFileInfo::exists(path)) throw DbError(("'" + path + "' already exists; not overwritten").toStdString());
   auto project = Project::open(path);
   return addStudy(*project, QStringLiteral("RSSP reference platform"), referenceStudyJson(),
-                  QStringLiteral("Reference study with schemes 0-3 (shared/spec/reference-platform.md)"));
+                  QStringLiteral("Reference study with schemes 0-3 (docs/model.md)"));
 }
 
 std::string RunOverrides::toJson() const {

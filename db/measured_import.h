@@ -1,6 +1,6 @@
 #pragma once
 // Import of measured data into a project: rig CSV and MATLAB .mat time series
-// and wear-measurement tables/height maps (shared/spec/measured-data.md).
+// and wear-measurement tables/height maps (docs/measured-data.md).
 // All files of one call are parsed first; if any is bad, nothing is stored
 // and the ParseError (file, line, column, reason) is thrown. Otherwise every
 // file is written in one transaction.

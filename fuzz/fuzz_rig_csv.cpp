@@ -1,6 +1,6 @@
 // libFuzzer target: the rig-CSV parser (core/io/rig_recording.h, parseRigCsv).
 // Seeds: fuzz/corpus/rig_csv (the layouts of tests/core/test_io_rig_csv.cpp and
-// shared/spec/measured-data.md).
+// docs/measured-data.md).
 #include <cmath>
 #include <cstdint>
 #include <string_view>

@@ -1548,7 +1548,7 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
     }
   }
   // ---- phase lock: a deterministic model with the right parameters reproduces
-  // the response sample by sample (the spec's reference cycle: converged runs
+  // the response sample by sample (docs/model.md, "The reference rig": converged runs
   // agree to 1e-5 m/s^2), phase included, where the robust features above only
   // bracket the parameters. Refit on every crank harmonic against the noise
   // alone, from the robust solution, and keep it only if it locks on: the

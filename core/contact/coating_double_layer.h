@@ -2,7 +2,7 @@
 // The coated shell as a double elastic layer (the paper's equations 7-9:
 // "Joint Wear Prediction and Experiments Considering the Influences of Coating
 // and Spherical Joint Clearances"), as pinned down in
-// shared/spec/reference-platform.md, "The coating, double elastic layer".
+// docs/model.md, "The coating, double elastic layer".
 namespace jw::contact {
 
 // Winkler layer modulus E* = E (1 - nu) / ((1 + nu)(1 - 2 nu)) (Pa).
@@ -24,8 +24,9 @@ double publishedEquivalentModulus_Pa(double Ec_Pa, double nuc, double lc_m, doub
 
 // Foundation stiffness of the whole joint: the shell layer(s) in series with the
 // ball's own compliance, modelled as a Winkler layer of the ball material with
-// depth R1 (our convention: the spec asks for the ball compliance in series but
-// fixes no depth; R1 is the depth over which a sphere's indentation field decays).
+// depth R1 (our convention, docs/model.md, "Elastic foundation (Winkler)": the
+// source asks for the ball compliance in series but fixes no depth; R1 is the
+// depth over which a sphere's indentation field decays).
 double jointFoundationStiffness_Npm3(double shellKf_Npm3, double Eball_Pa, double nuball, double R1_m);
 
 }  // namespace jw::contact

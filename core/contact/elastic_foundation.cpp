@@ -8,8 +8,8 @@ namespace jw::contact {
 
 double elasticFoundationForce_N(double kf_Npm3, double R2_m, double c_m, double delta_m) {
   if (delta_m <= 0.0) return 0.0;
-  // The bracket of the spec's formula, (c + d)(1 - x0^3)/3 - c (1 - x0^2)/2 with
-  // x0 = c/(c + d), equals d^2 (2 + x0) / (6 (c + d)): no cancellation for d << c.
+  // The bracket of the formula (docs/model.md, "Elastic foundation (Winkler)"),
+  // (c + d)(1 - x0^3)/3 - c (1 - x0^2)/2 with x0 = c/(c + d), equals d^2 (2 + x0) / (6 (c + d)): no cancellation for d << c.
   const double a = c_m + delta_m;
   const double x0 = c_m / a;
   return 2.0 * std::numbers::pi * R2_m * R2_m * kf_Npm3 * delta_m * delta_m * (2.0 + x0) / (6.0 * a);

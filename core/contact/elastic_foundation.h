@@ -4,7 +4,7 @@
 // clearance c and penetration delta, with x0 = c / (c + delta), integrating
 // p cos(phi) over the contact cap (dA = 2 pi R2^2 sin(phi) dphi) gives
 //   F_el = 2 pi R2^2 k_f [ (c + delta)(1 - x0^3)/3 - c (1 - x0^2)/2 ]
-// (shared/spec/reference-platform.md; Y. Bei and B. J. Fregly, Med. Eng. Phys.
+// (docs/model.md, "Elastic foundation (Winkler)"; Y. Bei and B. J. Fregly, Med. Eng. Phys.
 // 26 (2004) for the foundation model of conformal joints).
 namespace jw::contact {
 

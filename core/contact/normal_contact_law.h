@@ -2,7 +2,7 @@
 // The normal force of a clearance joint: one elastic model combined with one
 // hysteresis damping model, F = F_el (1 + chi ddelta / v0), never pulling.
 // v0 is the impact velocity recorded at contact onset, floored at
-// impact_velocity_floor_mps (shared/spec/reference-platform.md).
+// impact_velocity_floor_mps (docs/model.md, "Normal contact laws").
 #include "core/contact/clearance_contact_params.h"
 
 namespace jw::contact {

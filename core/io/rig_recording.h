@@ -47,7 +47,7 @@ struct CellLocator {
 RigRecording buildRigRecording(const std::string& file, std::vector<std::pair<std::string, std::string>> metadata,
                                std::vector<RawColumn> columns, const CellLocator& where);
 
-// The reader for the "rig CSV" layout of shared/spec/measured-data.md.
+// The reader for the "rig CSV" layout of docs/measured-data.md.
 RigRecording readRigCsv(const std::string& path, const ReadOptions& options = {});
 RigRecording parseRigCsv(std::string_view text, const std::string& file, const ReadOptions& options = {});
 

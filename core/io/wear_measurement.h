@@ -1,5 +1,5 @@
 #pragma once
-// Wear measured on the rig (shared/spec/measured-data.md, "Wear measurements"):
+// Wear measured on the rig (docs/measured-data.md, "Wear measurements"):
 // either maximum depths by crank-angle region, or a profilometer height map
 // (x, y, z columns, or a grid whose header holds the x positions) from which
 // the worn depth below the unworn reference plane is found.

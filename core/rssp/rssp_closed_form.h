@@ -1,6 +1,6 @@
 #pragma once
 // Closed-form kinematics of the reference R-S-S-P slider-crank with ideal joints
-// (shared/spec/reference-platform.md, "Frame, bodies, joints"):
+// (docs/model.md, "Frame, bodies, joints"):
 //   yB = yA - r sin(theta), zB = zA + r cos(theta), x(theta) = sqrt(L^2 - yB^2 - zB^2),
 // theta measured from +z about +x. Derivatives follow by the chain rule.
 namespace jw::rssp {

@@ -1,6 +1,6 @@
 #pragma once
-// The acceleration statistics of the paper's Table 7 (shared/spec/
-// reference-platform.md, "Acceleration statistics"), over one steady crank
+// The acceleration statistics of the paper's Table 7 (docs/model.md,
+// "Acceleration statistics (Table 7)"), over one steady crank
 // cycle sampled uniformly in crank angle:
 //   max = max a_k, min = min a_k, mean_abs = (1/N) sum |a_k|,
 //   rms = sqrt((1/N) sum a_k^2), msd = (1/N) sum (a_k - ideal_k)^2,

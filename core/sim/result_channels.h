@@ -4,7 +4,7 @@
 // views and reports draw from stored channels. No Qt; shared by the GUI, the
 // CLI and sweeps.
 //
-// Channel names follow the rig CSV import (shared/spec/measured-data.md), so a
+// Channel names follow the rig CSV import (docs/measured-data.md), so a
 // simulation and a trial are read the same way: time_s [s], crank_angle_rad
 // [rad, wrapped to 0..2 pi], disp_x_m [m], vel_x_mps [m/s], accel_x_mps2
 // [m/s^2] (x = the slider guide), then contact_force_N, penetration_m,

@@ -5,7 +5,7 @@
 // candidate of the measured-data analysis: a link length that differs from the
 // drawing needs a consistently re-assembled mechanism, not a patched number.
 //
-// Conventions (shared/spec/reference-platform.md): guide along world x through
+// Conventions (docs/model.md, "Frame, bodies, joints"): guide along world x through
 // (0, guide_y, guide_z); crank pivot A = (0, yA, zA), crank axis world x; at
 // crank angle 0 the crank points along +z, so B = A + r e_z; C is the slider
 // centre on the guide line at x = sqrt(L^2 - (yB - guide_y)^2 - (zB - guide_z)^2).

@@ -6,13 +6,13 @@
 // k = K_W / H the dimensional wear coefficient (m^2/N). Summed over the patch
 // and over time it is the global form V = K_W F_N S / H.
 //
-// Pressure over the patch (shared/spec/reference-platform.md):
+// Pressure over the patch (docs/model.md, "Archard wear"):
 //  - Hertz-type models (hertz, coating_published): the elliptical (hemispherical)
 //    distribution p(r) = p0 sqrt(1 - r^2/a^2), p0 = 3 F / (2 pi a^2), over the
 //    contact radius a = hertzContactRadius_m(F) (Johnson, Contact Mechanics, eq. 4.22),
 //    r the arc distance from the contact point on the shell;
 //  - foundation models: the Winkler pressure p = k_f u on the worn surface,
-//    u = e . m - c - h(m) (the linearised interference of the spec's u(phi)),
+//    u = e . m - c - h(m) (the linearised interference u(phi) of docs/model.md),
 //    scaled by F_n / F_el so that the damping part of the normal force wears too.
 // Sliding speed at each patch point: the contact point's slip velocity plus
 // omega_rel x (x - x_c), its tangential part at the node (angular velocities included).

@@ -4,7 +4,7 @@
 // in the socket: in the power per revolution above about 20 Hz. The response
 // is periodic (the trials repeat one simulation), so the fit to the robust
 // features must lock on to it: with the mass right to 0.5 % the residual of
-// every sample falls to the sensor noise (the spec: 5 % changes it by about
+// every sample falls to the sensor noise (docs/model.md: 5 % changes it by about
 // 0.7 m/s^2 RMS).
 #include "test_analysis_common.h"
 

@@ -1,9 +1,9 @@
 // The PTFE coating (Scheme 3: published equivalent modulus, PTFE restitution
 // and friction) lowers the peak contact force and the deviation of the slider
 // acceleration from the ideal-joint curve, compared with the bare steel socket
-// (Scheme 2). Reference values from shared/spec/reference-platform.md ("For
-// orientation, the independent reference simulator ... gives"): peak slider
-// acceleration 5.46 -> 3.80 m/s^2, RMS deviation from the ideal curve
+// (Scheme 2). Reference values of the independent reference simulator "for
+// orientation" (docs/model.md, "Acceleration statistics (Table 7)"): peak
+// slider acceleration 5.46 -> 3.80 m/s^2, RMS deviation from the ideal curve
 // 0.409 -> 0.259 m/s^2 (mean square deviation about -60 %), peak contact force
 // 18.6 -> 14.5 N.
 #include <QtTest>
@@ -26,7 +26,7 @@ const std::string kStudy = std::string(JW_SOURCE_DIR) + "/resources/studies/rssp
 constexpr double kOmega = 2.0 * std::numbers::pi;  // 60 r/min
 
 struct CycleFigures {
-  double peak_accel = 0.0;      // max of a (the positive peak; the spec's "peak slider acceleration")
+  double peak_accel = 0.0;      // max of a (the positive peak; docs/model.md's "peak slider acceleration")
   double peak_abs_dev = 0.0;    // max |a - a_ideal|
   double rms_dev = 0.0;         // RMS of a - a_ideal
   double peak_force = 0.0;      // max contact force
@@ -103,7 +103,7 @@ class TestCoatingReducesPeaks : public QObject {
     QVERIFY2(within(s3_.rms_dev, 0.259, 0.03), qPrintable(QString::number(s3_.rms_dev)));
     const double fall = 1.0 - std::pow(s3_.rms_dev / s2_.rms_dev, 2);
     QVERIFY2(std::abs(fall - 0.599) < 0.03, qPrintable(QString::number(fall)));
-    // Peaks 3.80 m/s^2 and 14.5 N. The spec gives these "for orientation" without a
+    // Peaks 3.80 m/s^2 and 14.5 N. docs/model.md gives these "for orientation" without a
     // reference cycle; the engine's peaks sit 7-8 % above them (reported), so only a
     // 10 % band is asserted here.
     QVERIFY2(within(s3_.peak_accel, 3.80, 0.10), qPrintable(QString::number(s3_.peak_accel)));
@@ -111,8 +111,9 @@ class TestCoatingReducesPeaks : public QObject {
   }
 
   void coatingGainComesFromItsLowerFriction() {
-    // Spec: "with the coating's stiffness and restitution but steel's friction the
-    // deviation stays at 0.42 m/s^2" (an orientation figure: the engine gives 0.45, see above).
+    // docs/model.md, "The coating, double elastic layer": with the coating's
+    // stiffness and restitution but steel's friction the deviation stays at about
+    // 0.42 m/s^2 (an orientation figure: the engine gives 0.45, see above).
     const CycleFigures f = steadyCycle(3, 0.15);
     QVERIFY2(within(f.rms_dev, 0.42, 0.10), qPrintable(QString::number(f.rms_dev)));
     QVERIFY(f.rms_dev > s2_.rms_dev * 0.97);

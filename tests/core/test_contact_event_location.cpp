@@ -1,5 +1,5 @@
 // Contact onsets and separations are located (event detection), not stepped
-// over (shared/spec/reference-platform.md, "Kinematics of contact"). Scheme 2
+// over (docs/model.md, "Kinematics of contact"). Scheme 2
 // driven at 300 r/min instead of 60: the ball leaves the socket wall and
 // impacts it again several times per cycle.
 #include <QtTest>

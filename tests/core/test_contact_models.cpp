@@ -1,6 +1,6 @@
 // The contact force models of the clearance joint against values computed by
-// hand from the formulas of shared/spec/reference-platform.md ("Normal contact
-// force", "The coating, double elastic layer", "Friction") and the papers the
+// hand from the formulas of docs/model.md ("Normal contact laws", "The
+// coating, double elastic layer", "Friction") and the papers the
 // headers cite. Expected values are written out from the formula here, never
 // taken from the engine; the numbers in comments are the hand arithmetic.
 #include <QtTest>
@@ -171,7 +171,7 @@ class TestContactModels : public QObject {
   }
 
   void elasticFoundationSmallPenetrationLimit() {
-    // delta << c: F -> pi R2^2 kf delta^2 / c. Exactly, the bracket of the spec's formula
+    // delta << c: F -> pi R2^2 kf delta^2 / c. Exactly, the bracket of docs/model.md's formula
     // simplifies (c = a x0, a = c + delta) to a (1 - x0)(2 + x0) / 6, so
     //   F = pi R2^2 kf delta^2 (2 + x0) / (3 (c + delta)),
     // whose relative distance to the limit is about (4/3) delta / c.

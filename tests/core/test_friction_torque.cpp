@@ -1,9 +1,9 @@
 // Friction in the clearance joint acts at the contact point, with the slip
 // velocity of the two bodies' material points there (angular velocities
-// included), so it puts a torque on both bodies (shared/spec/reference-platform.md,
-// "Friction"). A hand-built model of two free bodies, no joints, no gravity:
-// a ball carried 0.1 m from its body's centre of mass, pressed into a socket,
-// evaluated once with System::evaluate on a crafted state.
+// included), so it puts a torque on both bodies (docs/model.md, "Friction").
+// A hand-built model of two free bodies, no joints, no gravity: a ball carried
+// 0.1 m from its body's centre of mass, pressed into a socket, evaluated once
+// with System::evaluate on a crafted state.
 #include <QtTest>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Scheme 0 (all joints ideal) driven at 60 r/min reproduces the closed-form
-// slider kinematics of shared/spec/reference-platform.md, "Frame, bodies, joints":
+// slider kinematics of docs/model.md, "Frame, bodies, joints":
 // x(theta) = sqrt(L^2 - yB^2 - zB^2), yB = 0.10 - 0.08 sin(theta), zB = 0.12 + 0.08 cos(theta).
 #include <QtTest>
 
@@ -34,7 +34,7 @@ class TestIdealJointClosedForm : public QObject {
   }
 
   void closedFormItselfMatchesTheSpecExtremes() {
-    // Independent of the engine: the spec's numbers for the closed form.
+    // Independent of the engine: the numbers of docs/model.md for the closed form.
     const rssp::RsspGeometry g;
     QVERIFY(std::abs(rssp::sliderKinematics(g, 0.0, kOmega).x_m - 0.2) < 1e-15);       // sqrt(0.09 - 0.01 - 0.04)
     QVERIFY(std::abs(rssp::sliderKinematics(g, 0.0, kOmega).v_mps - 0.04 * kOmega) < 1e-14);  // x' = 0.1*0.08/0.2

@@ -1,4 +1,4 @@
-// The rig-CSV reader: every layout variant of shared/spec/measured-data.md and
+// The rig-CSV reader: every layout variant of docs/measured-data.md and
 // one test per bad-input case, each checking file, line, column and reason.
 #include <QTemporaryDir>
 #include <QtTest>
@@ -116,7 +116,7 @@ class TestIoRigCsv : public QObject {
     QCOMPARE(readRigCsv(path).trials[0].find("accel_z_mps2")->values[1], 2.0);
   }
 
-  // ---- bad input: one test per case of measured-data.md ----
+  // ---- bad input: one test per case of docs/measured-data.md ----
   void badNonNumericCell() { expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n0.1,3,1.2x\n", 3, 7, "'1.2x' is not a number"); }
   void badEmptyCell() { expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,,1\n", 2, 3, "empty cell"); }
   void badRowWithTooManyCells() {

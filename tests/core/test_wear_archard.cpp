@@ -3,7 +3,7 @@
 // V = K_W F S / H against the integral of the local form dh = k p |v_t| dt on a
 // constant load and sliding speed (stationary and travelling patch), the depth
 // at the patch centre k p0 v T, the foundation pressure integral on the mesh
-// against the spec's closed form (unworn, and uniformly worn = larger
+// against the closed form of docs/model.md (unworn, and uniformly worn = larger
 // clearance), the cycle jump on a wear law with a known solution, and the
 // calibration against the closed-form least-squares optimum.
 #include <QtTest>

@@ -3,7 +3,7 @@
 // for foundation models, System::setShellElasticForce), a uniformly worn shell
 // (depth h0) lowers the penetration by exactly h0, the Hertz force becomes
 // K (delta - h0)^1.5 with K = (4/3) E* sqrt(R1 R2 / c), and the foundation force
-// becomes the spec's closed form at clearance c + h0; a local wear patch under
+// becomes docs/model.md's closed form at clearance c + h0; a local wear patch under
 // the contact point does the same there, and nothing where the ball is not.
 #include <QtTest>
 
