@@ -75,6 +75,7 @@ if(JW_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+include(cmake/JointWearInstall.cmake)
 
 if(JW_BUILD_TESTS)
   enable_testing()

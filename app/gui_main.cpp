@@ -1,4 +1,4 @@
-// jointwear: the workbench GUI. Usage: jointwear [--project PATH] [--help] [--version]
+// jointwear: the workbench GUI. Usage: jointwear [FILE.jwdb | --project PATH] [--help] [--version]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
@@ -15,9 +15,10 @@
 namespace {
 
 const char* const kUsage =
-    "Usage: jointwear [--project PATH]\n"
+    "Usage: jointwear [FILE.jwdb | --project PATH]\n"
     "JointWear workbench: clearance spherical joint dynamics, wear prediction and test-rig comparison.\n"
     "\n"
+    "  FILE.jwdb       open the project file FILE.jwdb (as a file manager does)\n"
     "  --project PATH  open the project file PATH (created with the reference study if missing);\n"
     "                  default: default.jwdb in the application data folder\n"
     "  -h, --help      show this help and exit\n"
@@ -53,22 +54,34 @@ int main(int argc, char** argv) {
   const QCommandLineOption project(QStringLiteral("project"), QStringLiteral("Project file to open."),
                                    QStringLiteral("PATH"));
   parser.addOption(project);
-  if (!parser.parse(QApplication::arguments()) || !parser.positionalArguments().isEmpty()) {
-    const QString why = parser.errorText().isEmpty()
-                            ? QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().value(0))
-                            : parser.errorText();
+  QString why = parser.parse(QApplication::arguments()) ? QString() : parser.errorText();
+  if (why.isEmpty() && parser.positionalArguments().size() > 1)
+    why = QStringLiteral("give one project file, not %1").arg(parser.positionalArguments().size());
+  if (why.isEmpty() && parser.positionalArguments().size() == 1 && parser.isSet(project))
+    why = QStringLiteral("give the project file either as FILE.jwdb or with --project, not both");
+  if (!why.isEmpty()) {
     std::fprintf(stderr, "jointwear: %s\n%s", qPrintable(why), kUsage);
     return 2;
   }
-  const QString path = parser.isSet(project) ? parser.value(project) : jw::ui::defaultProjectPath();
+  // A file given by name (a file manager's "Open with") must exist: only the
+  // default project and --project are created when missing.
+  const bool named = parser.positionalArguments().size() == 1;
+  const QString path = named                  ? parser.positionalArguments().front()
+                       : parser.isSet(project) ? parser.value(project)
+                                               : jw::ui::defaultProjectPath();
 
   jw::ui::MainWindow window;
+  window.restoreWindowLayout();
   QString error;
-  const bool opened = window.openProject(path, /*createIfMissing=*/true, &error);
+  bool foreignSchema = false;
+  const bool opened = window.openProject(path, /*createIfMissing=*/!named, &error, &foreignSchema);
   window.show();
   if (!opened) {
-    QTimer::singleShot(0, &window, [&window, error] {
-      QMessageBox::warning(&window, QStringLiteral("JointWear"), error);
+    QTimer::singleShot(0, &window, [&window, error, path, foreignSchema] {
+      if (foreignSchema)
+        window.offerSchemaCleanup(path, error);
+      else
+        QMessageBox::warning(&window, QStringLiteral("JointWear"), error);
     });
   }
   return QApplication::exec();

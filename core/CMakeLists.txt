@@ -12,10 +12,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 target_link_libraries(jw_core PUBLIC PkgConfig::MATIO)
 
-# Wear calibration (core/wear/wear_calibration.cpp): NLopt (Debian libnlopt-cxx-dev).
-find_package(NLopt REQUIRED)
-target_link_libraries(jw_core PUBLIC NLopt::nlopt)
-
 # Measured-data analysis (core/analysis/): FFTW (Debian libfftw3-dev) for the
 # residual spectra, Ceres (libceres-dev) for the effect fits.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

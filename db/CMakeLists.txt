@@ -9,5 +9,8 @@ qt_add_resources(jw_db jw_db_resources
   PREFIX "/"
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${JW_RESOURCE_FILES})
-target_link_libraries(jw_db PUBLIC jw_core Qt6::Core Qt6::Sql)
+# SQLite itself (Debian's libsqlite3, the one Qt's QSQLITE plugin is linked
+# with) for its defensive mode, which has no SQL form (db/schema_check.cpp).
+find_package(SQLite3 REQUIRED)
+target_link_libraries(jw_db PUBLIC jw_core Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)
 set_target_properties(jw_db PROPERTIES AUTOMOC ON)

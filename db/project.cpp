@@ -9,8 +9,11 @@
 #include <QThread>
 
 #include <atomic>
+#include <exception>
 #include <map>
 
+#include "db/schema_check.h"
+#include "db/schema_steps.h"
 #include "db/sql_util.h"
 #include "jw/version.h"
 
@@ -20,42 +23,6 @@ using detail::exec;
 using detail::scalar;
 
 namespace {
-
-// Schema steps compiled in as :/schema/NNN_name.sql, by number.
-std::map<int, QString> schemaSteps() {
-  std::map<int, QString> steps;
-  static const QRegularExpression re(QStringLiteral("^(\\d{3})_.*\\.sql$"));
-  for (const QString& f : QDir(QStringLiteral(":/schema")).entryList(QDir::Files)) {
-    const auto m = re.match(f);
-    if (m.hasMatch()) steps[m.captured(1).toInt()] = QStringLiteral(":/schema/") + f;
-  }
-  return steps;
-}
-
-// Splits a schema file into statements: drops "--" comments, splits at ';'
-// outside quotes. Schema files use no triggers, so this is enough.
-QStringList splitStatements(const QString& sql) {
-  QStringList out;
-  QString cur;
-  bool in_quote = false;
-  for (qsizetype i = 0; i < sql.size(); ++i) {
-    const QChar c = sql[i];
-    if (!in_quote && c == '-' && i + 1 < sql.size() && sql[i + 1] == '-') {
-      while (i < sql.size() && sql[i] != '\n') ++i;
-      cur += '\n';
-      continue;
-    }
-    if (c == '\'') in_quote = !in_quote;
-    if (!in_quote && c == ';') {
-      if (!cur.trimmed().isEmpty()) out << cur.trimmed();
-      cur.clear();
-      continue;
-    }
-    cur += c;
-  }
-  if (!cur.trimmed().isEmpty()) out << cur.trimmed();
-  return out;
-}
 
 QString newConnectionName() {
   static std::atomic<int> counter{0};
@@ -67,7 +34,7 @@ QString newConnectionName() {
 }  // namespace
 
 int Project::latestSchemaVersion() {
-  const auto steps = schemaSteps();
+  const auto steps = detail::schemaSteps();
   return steps.empty() ? 0 : steps.rbegin()->first;
 }
 
@@ -92,10 +59,11 @@ std::unique_ptr<Project> Project::open(const QString& path) {
   {
     QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), p->connection_);
     d.setDatabaseName(path);
-    d.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
+    d.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
     if (!d.open()) throw DbError(("cannot open project '" + path + "': " + d.lastError().text()).toStdString());
   }
   QSqlDatabase d = p->db();
+  hardenConnection(d);
   // Read-only checks first, so a file we refuse is not changed in any way.
   int version = 0;
   {
@@ -114,6 +82,17 @@ std::unique_ptr<Project> Project::open(const QString& path) {
       scalar(d, QStringLiteral("SELECT count(*) FROM sqlite_master")).toInt() > 0)
     throw DbError(("'" + path + "' is an SQLite database but not a JointWear project; it was not changed").toStdString());
 
+  if (version > 0) {
+    auto deviations = schemaDeviations(d, version);
+    if (!deviations.empty()) {
+      QString list;
+      for (const auto& dev : deviations) list += QStringLiteral("\n  - ") + dev.describe();
+      throw ForeignSchemaError(("project '" + path + "' holds database objects JointWear did not make, which "
+                                "could run on the next write; it was not opened and not changed:" + list)
+                                   .toStdString(),
+                               std::move(deviations));
+    }
+  }
   if (version > 0 && version < latest) p->backupBeforeMigration(version);
   exec(d, QStringLiteral("PRAGMA journal_mode=WAL"));
   exec(d, QStringLiteral("PRAGMA synchronous=FULL"));  // a committed simulation survives a power cut
@@ -132,6 +111,59 @@ std::unique_ptr<Project> Project::open(const QString& path) {
   return p;
 }
 
+QString Project::removeUnknownObjects(const QString& path) {
+  if (!QFileInfo(path).isFile()) throw DbError(("no project file '" + path + "'").toStdString());
+  const QString connection = newConnectionName();
+  QString backup;
+  std::exception_ptr failure;
+  {
+    QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection);
+    d.setDatabaseName(path);
+    d.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
+    try {
+      if (!d.open()) throw DbError(("cannot open project '" + path + "': " + d.lastError().text()).toStdString());
+      hardenConnection(d);
+      const int version = scalar(d, QStringLiteral("PRAGMA user_version")).toInt();
+      if (version < 1 || version > latestSchemaVersion())
+        throw DbError(("'" + path + "' is not a project this JointWear can clean (schema version " +
+                       QString::number(version) + ")")
+                          .toStdString());
+      // The copy is whole: an un-checkpointed WAL is folded in first.
+      exec(d, QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
+      backup = path + QStringLiteral(".before-cleanup.bak");
+      for (int n = 2; QFileInfo::exists(backup); ++n) backup = path + QStringLiteral(".before-cleanup.%1.bak").arg(n);
+      if (!QFile::copy(path, backup))
+        throw DbError(("cannot write the backup '" + backup + "'; nothing was changed").toStdString());
+      // Foreign keys off: a dropped extra table may be referenced by nothing we keep,
+      // and DROP COLUMN must not cascade.
+      exec(d, QStringLiteral("PRAGMA foreign_keys=OFF"));
+      exec(d, QStringLiteral("BEGIN IMMEDIATE"));
+      try {
+        removeUnknownSchemaObjects(d, version);
+        const auto left = schemaDeviations(d, version);
+        if (!left.empty()) {
+          QString list;
+          for (const auto& dev : left) list += QStringLiteral("\n  - ") + dev.describe();
+          throw DbError(("project '" + path + "' cannot be cleaned: what is left still differs from JointWear's "
+                         "schema; it was not changed:" + list)
+                            .toStdString());
+        }
+        exec(d, QStringLiteral("COMMIT"));
+      } catch (...) {
+        QSqlQuery(d).exec(QStringLiteral("ROLLBACK"));
+        QFile::remove(backup);  // the file is as it was: the copy is not needed
+        throw;
+      }
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    d.close();
+  }
+  QSqlDatabase::removeDatabase(connection);
+  if (failure) std::rethrow_exception(failure);
+  return backup;
+}
+
 void Project::backupBeforeMigration(int from) {
   // Copy the file before anything touches it (even the journal mode); an
   // un-checkpointed WAL is folded in first so the copy is whole.
@@ -146,16 +178,13 @@ void Project::backupBeforeMigration(int from) {
 void Project::migrate() {
   QSqlDatabase d = db();
   const int from = schemaVersion();
-  const auto steps = schemaSteps();
+  const auto steps = detail::schemaSteps();
   if (steps.empty()) throw DbError("no schema steps compiled in (:/schema/ is empty)");
   if (from >= steps.rbegin()->first) return;
   for (const auto& [number, resource] : steps) {
     if (number <= from) continue;
-    QFile f(resource);
-    if (!f.open(QIODevice::ReadOnly)) throw DbError(("cannot read schema step " + resource).toStdString());
-    const QString sql = QString::fromUtf8(f.readAll());
     transaction([&] {
-      for (const QString& statement : splitStatements(sql)) exec(d, statement);
+      detail::applySchemaStep(d, resource);
       // PRAGMA takes no bound parameters; the step number is an int we own.
       exec(d, QStringLiteral("PRAGMA user_version = %1").arg(number));
     });

@@ -11,6 +11,9 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <vector>
+
+#include "db/schema_check.h"
 
 namespace jw::db {
 
@@ -19,13 +22,37 @@ struct DbError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Another connection held the write lock for the whole busy timeout; nothing
+// of the failed statement or transaction was written.
+struct BusyError : DbError {
+  using DbError::DbError;
+};
+inline constexpr int kBusyTimeoutMs = 5000;
+
+// The file holds schema objects JointWear did not make (a trigger, a view, an
+// extra table or column) or lacks some it did. Nothing was run or changed;
+// Project::removeUnknownObjects() can clean it after writing a backup.
+struct ForeignSchemaError : DbError {
+  ForeignSchemaError(const std::string& what, std::vector<SchemaDeviation> d)
+      : DbError(what), deviations(std::move(d)) {}
+  std::vector<SchemaDeviation> deviations;
+};
+
 class Project {
  public:
   // Opens path, creating a new empty project if the file does not exist.
   // An older project is first copied to "<path>.v<N>.bak" and then migrated,
   // one transaction per schema step. A project written by a newer program, or
   // a file that is not a JointWear project, throws DbError and is left untouched.
+  // So is a file whose schema is not what the migrations make (a trigger, view,
+  // table, index or column JointWear did not make): ForeignSchemaError lists them.
+  // The connection runs with trusted_schema=OFF and SQLite's defensive mode.
   static std::unique_ptr<Project> open(const QString& path);
+  // "Remove them and open": copies path to "<path>.before-cleanup[.N].bak",
+  // then drops the unknown objects in one transaction. Returns the backup's
+  // path. Throws DbError (the file left as it was) when what remains still
+  // differs from the schema (a missing or rewritten table).
+  static QString removeUnknownObjects(const QString& path);
   ~Project();
   Project(const Project&) = delete;
   Project& operator=(const Project&) = delete;

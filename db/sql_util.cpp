@@ -10,11 +10,27 @@
 
 namespace jw::db::detail {
 
+namespace {
+
+[[noreturn]] void fail(const QSqlDatabase& db, const QSqlQuery& q, const QString& sql) {
+  // SQLITE_BUSY (5) and SQLITE_LOCKED (6), primary or extended: another
+  // connection kept the write lock through the whole busy timeout.
+  const int code = q.lastError().nativeErrorCode().toInt() & 0xff;
+  if (code == 5 || code == 6)
+    throw BusyError(("the project '" + db.databaseName() +
+                     "' is busy: another program has been writing to it for longer than the " +
+                     QString::number(kBusyTimeoutMs / 1000) + " s wait; nothing was written, try again")
+                        .toStdString());
+  throw DbError(("SQL error: " + q.lastError().text() + " in: " + sql).toStdString());
+}
+
+}  // namespace
+
 QSqlQuery execList(const QSqlDatabase& db, const QString& sql, const QVariantList& values) {
   QSqlQuery q(db);
-  if (!q.prepare(sql)) throw DbError(("SQL error: " + q.lastError().text() + " in: " + sql).toStdString());
+  if (!q.prepare(sql)) fail(db, q, sql);
   for (const auto& v : values) q.addBindValue(v);
-  if (!q.exec()) throw DbError(("SQL error: " + q.lastError().text() + " in: " + sql).toStdString());
+  if (!q.exec()) fail(db, q, sql);
   return q;
 }
 

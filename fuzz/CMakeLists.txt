@@ -29,7 +29,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-find_package(NLopt REQUIRED)
 
 # The parts of the engine the readers use (core/io, core/study and what they
 # call), instrumented; the physics is not compiled, to keep the build short.
@@ -38,7 +37,7 @@ file(GLOB JW_CORE_SOURCES CONFIGURE_DEPENDS ${JW_ROOT}/core/io/*.cpp ${JW_ROOT}/
 add_library(jw_core_fuzz STATIC ${JW_CORE_SOURCES})
 target_include_directories(jw_core_fuzz PUBLIC ${JW_ROOT} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(jw_core_fuzz PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
-                      Threads::Threads PkgConfig::MATIO NLopt::nlopt)
+                      Threads::Threads PkgConfig::MATIO)
 
 foreach(t rig_csv wear study_json mat)
   add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -6,10 +6,11 @@ PKGS=(
   build-essential cmake ninja-build pkg-config
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libqt6sql6-sqlite qt6-svg-dev qt6-tools-dev
   libgl1-mesa-dev libvtk9-dev
-  libeigen3-dev libsqlite3-dev libboost-dev libsundials-dev
-  libceres-dev libnlopt-cxx-dev libfftw3-dev libfast-float-dev libmatio-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
+  libeigen3-dev libsqlite3-dev libboost-dev
+  libceres-dev libfftw3-dev libfast-float-dev libmatio-dev nlohmann-json3-dev
+  libopenmpi-dev openmpi-bin
   xvfb xauth x11-utils libgl1-mesa-dri poppler-utils sqlite3
+  file desktop-file-utils shared-mime-info
   clang libclang-rt-14-dev
 )
 missing=()

@@ -51,3 +51,6 @@ if(JW_BUILD_GUI)
   set_tests_properties(ui_test_runs PROPERTIES RUN_SERIAL TRUE)
 endif()
 jw_add_tests(app jw_db)
+
+# cmake --install into a scratch prefix; the installed CLI finds its studies there.
+add_test(NAME app_install_prefix COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${CMAKE_BINARY_DIR})

@@ -25,6 +25,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QProgressDialog>
 #include <QSplitter>
 #include <QStatusBar>
@@ -324,6 +325,13 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
   view->addSeparator();
+  // Another program (jointwear-cli sweep, a second window) may have written to the project.
+  QAction* refreshAct = view->addAction(tr("&Refresh"), this, [this] {
+    refreshTree();
+    refreshComparison();
+  });
+  refreshAct->setObjectName(QStringLiteral("refreshAction"));
+  refreshAct->setShortcut(QKeySequence::Refresh);
   view->addAction(tr("Reset 3D &Camera"), shellView_, &VtkView::resetCamera);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -366,7 +374,7 @@ void MainWindow::rebuildRecentMenu() {
   clear->setEnabled(!recent.isEmpty());
 }
 
-bool MainWindow::openProject(const QString& path, bool createIfMissing, QString* error) {
+bool MainWindow::openProject(const QString& path, bool createIfMissing, QString* error, bool* foreignSchema) {
   QString why;
   const bool existed = QFileInfo::exists(path);
   saveViewSettings();
@@ -374,7 +382,7 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
   queue_->setProjectPath(QString());
   demoRows_.clear();
   if (demoCancel_) demoCancel_->store(true);
-  auto next = ProjectSession::open(path, createIfMissing, &why);
+  auto next = ProjectSession::open(path, createIfMissing, &why, foreignSchema);
   if (!next) {
     if (session_) queue_->setProjectPath(session_->path());
     log_->append(why, LogPanel::Level::Error);
@@ -986,12 +994,23 @@ void MainWindow::dropEvent(QDropEvent* e) {
   QStringList files;
   for (const QUrl& u : e->mimeData()->urls()) files << u.toLocalFile();
   e->acceptProposedAction();
+  // A project file dropped alone opens; anything else goes to the import preview.
+  if (files.size() == 1 && files[0].endsWith(QStringLiteral(".jwdb"), Qt::CaseInsensitive)) {
+    const QString path = files[0];
+    QTimer::singleShot(0, this, [this, path] { openProjectAsking(path, false); });
+    return;
+  }
   // After the drop returns: the preview dialog is modal.
   QTimer::singleShot(0, this, [this, files] { importDialog(files); });
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   saveViewSettings();
+  {
+    QSettings st;
+    st.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    st.setValue(QStringLiteral("window/state"), saveState());
+  }
   QMainWindow::closeEvent(e);
 }
 
@@ -1177,9 +1196,49 @@ void MainWindow::newProjectDialog() {
 
 void MainWindow::openProjectDialog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), dialogFolder(), kProjectFilter);
-  if (path.isEmpty()) return;
+  if (!path.isEmpty()) openProjectAsking(path, false);
+}
+
+bool MainWindow::openProjectAsking(const QString& path, bool createIfMissing) {
   QString error;
-  if (!openProject(path, false, &error)) QMessageBox::warning(this, tr("Open Project"), error);
+  bool foreign = false;
+  if (openProject(path, createIfMissing, &error, &foreign)) return true;
+  if (foreign) return offerSchemaCleanup(path, error);
+  QMessageBox::warning(this, tr("Open Project"), error);
+  return false;
+}
+
+bool MainWindow::offerSchemaCleanup(const QString& path, const QString& why) {
+  QMessageBox box(QMessageBox::Warning, tr("Open Project"),
+                  tr("%1 holds database objects that JointWear did not make. They could run when the "
+                     "project is next written, so it was not opened and nothing in it was changed.")
+                      .arg(QFileInfo(path).fileName()),
+                  QMessageBox::Cancel, this);
+  box.setDetailedText(why);
+  box.setInformativeText(tr("Remove them and open? A copy of the file as it is now is written first."));
+  QPushButton* clean = box.addButton(tr("Remove Them and Open"), QMessageBox::AcceptRole);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  if (box.clickedButton() != clean) return false;
+  QString backup;
+  try {
+    backup = jw::db::Project::removeUnknownObjects(path);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Open Project"), QString::fromStdString(e.what()));
+    return false;
+  }
+  log_->append(tr("Removed the objects JointWear did not make from %1; the file as it was is in %2")
+                   .arg(path, backup));
+  QString error;
+  if (openProject(path, false, &error)) return true;
+  QMessageBox::warning(this, tr("Open Project"), error);
+  return false;
+}
+
+void MainWindow::restoreWindowLayout() {
+  QSettings st;
+  restoreGeometry(st.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(st.value(QStringLiteral("window/state")).toByteArray());
 }
 
 void MainWindow::saveAsDialog() {

@@ -47,7 +47,17 @@ class MainWindow : public QMainWindow {
   // A newly created project runs its schemes once when autoRunNewProjects() is set,
   // then gets the synthetic demo experiments and their comparisons (db/demo_experiment,
   // on a worker) and opens the Scheme 2 one: demoReady() when done.
-  bool openProject(const QString& path, bool createIfMissing, QString* error = nullptr);
+  // `foreignSchema` is set when the file was refused for database objects JointWear did
+  // not make (a trigger, a view, ...): offerSchemaCleanup() then asks the user.
+  bool openProject(const QString& path, bool createIfMissing, QString* error = nullptr,
+                   bool* foreignSchema = nullptr);
+  // Open with dialogs: a refusal is shown; a foreign schema offers "Remove Them and Open".
+  bool openProjectAsking(const QString& path, bool createIfMissing);
+  // Shows `why` (the list of unknown objects) and, if the user agrees, writes a backup,
+  // removes them and opens the file.
+  bool offerSchemaCleanup(const QString& path, const QString& why);
+  // The window's geometry and dock layout, kept in QSettings across sessions.
+  void restoreWindowLayout();
   // Save As without dialogs: copies the project to `destination`, then opens the copy.
   bool saveProjectAs(const QString& destination, QString* error = nullptr);
 

@@ -38,8 +38,10 @@ ProjectSession::ProjectSession(std::unique_ptr<jw::db::Project> project)
 
 ProjectSession::~ProjectSession() = default;
 
-std::unique_ptr<ProjectSession> ProjectSession::open(const QString& path, bool createIfMissing, QString* error) {
+std::unique_ptr<ProjectSession> ProjectSession::open(const QString& path, bool createIfMissing, QString* error,
+                                                     bool* foreignSchema) {
   const QFileInfo info(path);
+  if (foreignSchema) *foreignSchema = false;
   try {
     if (!info.exists()) {
       if (!createIfMissing) throw jw::db::DbError(QObject::tr("No such project file: %1").arg(path).toStdString());
@@ -48,6 +50,10 @@ std::unique_ptr<ProjectSession> ProjectSession::open(const QString& path, bool c
       jw::db::createDefaultProject(info.absoluteFilePath());
     }
     return std::unique_ptr<ProjectSession>(new ProjectSession(jw::db::Project::open(info.absoluteFilePath())));
+  } catch (const jw::db::ForeignSchemaError& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    if (foreignSchema) *foreignSchema = true;
+    return nullptr;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return nullptr;

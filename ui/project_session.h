@@ -19,8 +19,11 @@ namespace jw::ui {
 class ProjectSession {
  public:
   // Opens `path` (migrating an older file); if it does not exist and `createIfMissing`,
-  // creates it as a new project holding the reference study. Returns null and sets `error` on failure.
-  static std::unique_ptr<ProjectSession> open(const QString& path, bool createIfMissing, QString* error);
+  // creates it as a new project holding the reference study. Returns null and sets `error` on failure;
+  // `foreignSchema` tells a file refused for objects JointWear did not make (db::ForeignSchemaError),
+  // which db::Project::removeUnknownObjects() can clean.
+  static std::unique_ptr<ProjectSession> open(const QString& path, bool createIfMissing, QString* error,
+                                              bool* foreignSchema = nullptr);
   ~ProjectSession();
   ProjectSession(const ProjectSession&) = delete;
   ProjectSession& operator=(const ProjectSession&) = delete;

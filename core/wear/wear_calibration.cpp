@@ -1,11 +1,13 @@
 #include "core/wear/wear_calibration.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
-#include <nlopt.hpp>
+#include <boost/math/tools/minima.hpp>
 
 namespace jw::wear {
 
@@ -31,31 +33,21 @@ CalibrationResult calibrateWearCoefficient(const std::array<double, 4>& measured
     }
     return s;
   };
-  struct Ctx {
-    decltype(misfit)* f;
-  } ctx{&misfit};
-  // BOBYQA needs at least two variables: the second one is a dummy that does not enter the misfit.
-  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
-  opt.set_lower_bounds({std::log(kMin), -1.0});
-  opt.set_upper_bounds({std::log(kMax), 1.0});
-  opt.set_min_objective(
-      [](const std::vector<double>& x, std::vector<double>&, void* data) -> double {
-        return (*static_cast<Ctx*>(data)->f)(x[0], nullptr) + x[1] * x[1];
-      },
-      &ctx);
-  opt.set_xtol_abs({relTol, 1e-6});
-  opt.set_maxeval(200);
+  // Brent's method on ln k over the whole bracket (Boost.Math): one variable,
+  // no derivative (each evaluation may be a whole wear prediction). Its
+  // stopping width is relative to |x|, so it searches u = (ln k - ln k_min) / span
+  // in [0, 1], where relTol in ln k is relTol / span in u.
+  const double lnMin = std::log(kMin);
   const double span = std::log(kMax / kMin);
-  opt.set_initial_step({std::min(0.5, 0.25 * span), 0.1});
-  std::vector<double> x{std::log(k0), 0.0};
-  double fmin = 0.0;
-  try {
-    opt.optimize(x, fmin);
-  } catch (const nlopt::roundoff_limited&) {
-    // converged as far as the arithmetic allows: x holds the best point
-  }
-  res.k_m2_per_N = std::exp(x[0]);
-  const double s = misfit(x[0], &res.predicted_m);
+  const int bits = std::clamp(static_cast<int>(std::ceil(1.0 - std::log2(relTol / span))), 4,
+                              std::numeric_limits<double>::digits / 2);
+  std::uintmax_t maxIterations = 200;
+  const double u = boost::math::tools::brent_find_minima(
+                       [&](double x) { return misfit(lnMin + x * span, nullptr); }, 0.0, 1.0, bits, maxIterations)
+                       .first;
+  const double lnk = lnMin + u * span;
+  res.k_m2_per_N = std::exp(lnk);
+  const double s = misfit(lnk, &res.predicted_m);
   res.residual_log = std::sqrt(s / res.quadrants_used);
   return res;
 }
