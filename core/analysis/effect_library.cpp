@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/study/rssp_geometry.h"
+#include "core/study/study.h"
 
 namespace jw::analysis {
 
@@ -13,11 +14,14 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
+// An RSSP the closed form describes: the geometric variants need its geometry.
 bool isRssp(const json& s) {
-  if (!s.contains("joints")) return false;
-  for (const char* n : {"A", "B", "C", "D"})
-    if (!s["joints"].contains(n) || !s["joints"][n].contains("point_m")) return false;
-  return true;
+  try {
+    study::readRsspGeometry(s);
+    return true;
+  } catch (const study::StudyError&) {
+    return false;
+  }
 }
 
 std::string prismaticJoint(const json& s) {
@@ -118,7 +122,7 @@ json applyEffect(const json& study, const EffectVariant& v, const std::vector<do
     s["sensor"]["tilt_deg"] = {t[0].get<double>() + pitch, t[1].get<double>()};
     s["sensor"]["offset_mps2"] = s["sensor"].value("offset_mps2", 0.0) + x[1];
   } else if (v.id == "geometry_error") {
-    auto g = study::readRsspAssembly(s);
+    auto g = study::readRsspGeometry(s);
     const double d = x[0] * 1e-3;
     if (v.variant == "crank_length") g.crank_length_m += d;
     else if (v.variant == "rod_length") g.rod_length_m += d;
@@ -194,7 +198,7 @@ std::vector<Perturbation> modelFormPerturbations(const json& s) {
       out.push_back({it.key() + " mass +1 %", t, "mass_error/" + it.key()});
     }
   if (isRssp(s)) {
-    auto g0 = study::readRsspAssembly(s);
+    auto g0 = study::readRsspGeometry(s);
     auto g = g0;
     g.crank_length_m += 0.05e-3;
     out.push_back({"crank length +0.05 mm (drawing tolerance)", study::applyRsspAssembly(s, g), "geometry_error/crank_length"});

@@ -38,19 +38,22 @@ class TestRsspGeometry : public QObject {
  private slots:
   void nominalReproducesReference() {
     const json s = doc();
-    const auto g = jw::study::readRsspAssembly(s);
+    const auto g = jw::study::readRsspGeometry(s);
     QCOMPARE(g.crank_length_m, 0.08);
     QCOMPARE(g.rod_length_m, 0.30);
     same(s, jw::study::applyRsspAssembly(s, g), "study");
   }
   void longerCrankMatchesClosedForm() {
     const json s = doc();
-    auto g = jw::study::readRsspAssembly(s);
+    auto g = jw::study::readRsspGeometry(s);
     g.crank_length_m += 1e-3;
     const json t = jw::study::applyRsspAssembly(s, g);
     const auto st = jw::study::buildStudy(t, 0);  // validates
-    jw::rssp::RsspGeometry cg{g.crank_pivot_y_m, g.crank_pivot_z_m, g.crank_length_m, g.rod_length_m};
-    QVERIFY(std::abs(t["joints"]["C"]["point_m"][0].get<double>() - jw::rssp::sliderKinematics(cg, 0.0, 0.0).x_m) < 1e-12);
+    QVERIFY(std::abs(t["joints"]["C"]["point_m"][0].get<double>() - jw::rssp::sliderKinematics(g, 0.0, 0.0).x_m) < 1e-12);
+    // read back: the same geometry
+    const auto back = jw::study::readRsspGeometry(st.resolved);
+    QVERIFY(std::abs(back.crank_length_m - g.crank_length_m) < 1e-12);
+    QVERIFY(std::abs(back.crank_angle_offset_rad) < 1e-12);
   }
 };
 

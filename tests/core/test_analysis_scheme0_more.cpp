@@ -16,7 +16,7 @@ class TestAnalysisScheme0More : public QObject {
   void geometryError() {
     // the crank is 1 mm longer than drawn: the assembly is regenerated
     auto doc = referenceStudy();
-    auto g = jw::study::readRsspAssembly(jw::study::buildStudy(doc, 0).resolved);
+    auto g = jw::study::readRsspGeometry(jw::study::buildStudy(doc, 0).resolved);
     g.crank_length_m += 1e-3;
     json resolved = jw::study::buildStudy(doc, 0).resolved;
     resolved.erase("schemes");

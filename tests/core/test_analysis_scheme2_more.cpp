@@ -17,7 +17,7 @@ class TestAnalysisScheme2More : public QObject {
     auto doc = referenceStudy();
     json resolved = jw::study::buildStudy(doc, 2).resolved;
     resolved.erase("schemes");
-    auto g = jw::study::readRsspAssembly(resolved);
+    auto g = jw::study::readRsspGeometry(resolved);
     g.crank_length_m += 1e-3;
     json patched = jw::study::applyRsspAssembly(resolved, g);
     json e = {{"bodies", patched["bodies"]}, {"joints", patched["joints"]}};
