@@ -10,6 +10,7 @@
 #include "core/signal/accel_statistics.h"
 #include "core/sim/driven_run.h"
 #include "core/sim/result_channels.h"
+#include "core/study/rssp_geometry.h"
 #include "core/wear/wear_prediction.h"
 
 namespace jw::sweep {
@@ -35,14 +36,7 @@ void put(json& o, const std::string& k, double v) {
 
 void statistics(const study::Study& st, const sim::RunResult& r, const results::SimulationResult& sr, json& out) {
   const sim::CrankCycle cycle = sim::lastCrankCycle(sr.channels);
-  // The ideal-joint reference: the closed form of the reference platform at the run's crank speed.
-  const double rpm = st.resolved.contains("driver") ? st.resolved["driver"].value("speed_rpm", 0.0) : 0.0;
-  std::vector<double> ideal;
-  if (rpm > 0) {
-    const double omega = rpm * 2.0 * std::numbers::pi / 60.0;
-    const rssp::RsspGeometry g;
-    for (double deg : cycle.angle_deg) ideal.push_back(rssp::sliderKinematics(g, deg * std::numbers::pi / 180.0, omega).a_mps2);
-  }
+  const std::vector<double> ideal = idealSliderAcceleration_mps2(st, cycle.angle_deg);
   const auto s = signal::computeCurveStatistics(cycle.accel_mps2, ideal.empty() ? nullptr : &ideal);
   put(out, "accel_max_mps2", s.max_mps2);
   put(out, "accel_min_mps2", s.min_mps2);
@@ -65,6 +59,23 @@ void statistics(const study::Study& st, const sim::RunResult& r, const results::
 }
 
 }  // namespace
+
+std::vector<double> idealSliderAcceleration_mps2(const study::Study& st, const std::vector<double>& angle_deg) {
+  // The driver's mean speed (speed_rpm or speed_radps in the study).
+  const double omega = st.model.driver ? st.model.driver->speed_radps : 0.0;
+  if (!(std::abs(omega) > 0)) return {};
+  // The run's own geometry (a sweep over a link length moves the curve with it).
+  rssp::RsspGeometry g;
+  try {
+    g = study::readRsspGeometry(st.resolved);
+  } catch (const study::StudyError&) {
+    return {};  // no closed form for this mechanism: the MSD cell stays empty
+  }
+  std::vector<double> ideal;
+  ideal.reserve(angle_deg.size());
+  for (double deg : angle_deg) ideal.push_back(rssp::sliderKinematics(g, deg * std::numbers::pi / 180.0, omega).a_mps2);
+  return ideal;
+}
 
 SweepOutcome executeSweepTask(const SweepTask& t, const std::function<bool()>& keepGoing) {
   SweepOutcome o;

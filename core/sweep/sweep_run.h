@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/results/simulation_result.h"
+#include "core/study/study.h"
 #include "core/sweep/sweep_plan.h"
 
 namespace jw::sweep {
@@ -36,6 +37,13 @@ struct SweepOutcome {
 // Runs the task; never throws (a failure is an outcome with ok = false).
 // keepGoing is polled during the run; returning false cancels it.
 SweepOutcome executeSweepTask(const SweepTask& task, const std::function<bool()>& keepGoing = {});
+
+// The ideal-joint slider acceleration of a run (the closed form with the run's
+// resolved study's geometry, core/study/rssp_geometry.h, at its driver's
+// mean speed) at the given crank angles: the reference of
+// accel_msd_ideal_m2ps4. Empty when the study has no driver or is not an
+// RSSP the closed form describes.
+std::vector<double> idealSliderAcceleration_mps2(const study::Study& study, const std::vector<double>& angle_deg);
 
 // Output columns in their table order (statistics, contact summary, wear, timing).
 const std::vector<std::string>& outputNames();
