@@ -11,8 +11,11 @@
 #include <numbers>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "core/rssp/rssp_closed_form.h"
 #include "core/sim/result_channels.h"
+#include "core/study/rssp_geometry.h"
 #include "db/experiment_statistics.h"
 #include "db/project_items.h"
 
@@ -49,6 +52,33 @@ double studyShellRadius(const QByteArray& studyJson) {
       return j.value("ball_radius_m").toDouble() + j.value("radial_clearance_m").toDouble();
   }
   return 0.0;
+}
+
+// The RSSP geometry of the study shown: a simulation's own resolved study, else
+// the experiment's study, else the project's first study (its base). *source
+// names where it came from, or why there is none.
+std::optional<rssp::RsspGeometry> shownGeometry(db::Project& p, const db::SimulationInfo* sim, qint64 experimentId,
+                                                QString* source) {
+  auto fromJson = [&](const std::string& text, const QString& what) -> std::optional<rssp::RsspGeometry> {
+    try {
+      nlohmann::json resolved = nlohmann::json::parse(text);
+      resolved.erase("schemes");  // a stored study's base; a simulation's study is resolved already
+      const auto g = study::readRsspGeometry(resolved);
+      *source = what;
+      return g;
+    } catch (const std::exception& e) {
+      *source = what + QStringLiteral(": ") + QString::fromStdString(e.what());
+      return std::nullopt;
+    }
+  };
+  if (sim) return fromJson(sim->study_json.toStdString(), QObject::tr("simulation %1's study").arg(sim->id));
+  if (experimentId > 0) return db::experimentRsspGeometry(p, experimentId, source);
+  const auto studies = db::listItems(p, db::ItemKind::Study);
+  if (studies.empty()) {
+    *source = QObject::tr("the project has no study");
+    return std::nullopt;
+  }
+  return fromJson(db::loadStudyJson(p, studies.front().id).toStdString(), QObject::tr("study %1").arg(studies.front().id));
 }
 
 }  // namespace
@@ -157,6 +187,13 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
     }
   }
   const double omega = out.crankSpeed_rpm * 2.0 * std::numbers::pi / 60.0;
+  // The geometry of the closed-form curve and of every MSD below: the study shown
+  // (the simulations' resolved study, else the experiment's, else the project's
+  // first), never the reference rig's numbers.
+  QString geometrySource;
+  const std::optional<rssp::RsspGeometry> geometry = shownGeometry(p, sims.empty() ? nullptr : &sims.front().info,
+                                                                   sel.experimentId, &geometrySource);
+  if (!geometry) out.notes << QObject::tr("no closed-form ideal curve: %1").arg(geometrySource);
 
   // The reference: the scheme 0 simulation (ideal joints) if selected, else core's closed form.
   const Sim* ideal = nullptr;
@@ -174,24 +211,26 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
     ref.accel_mps2 = ideal->cycle.accel_mps2;
     ref.disp_m = ideal->cycle.disp_m;
     ref.vel_mps = ideal->cycle.vel_mps;
-  } else {
+  } else if (geometry) {
     ref.label = QObject::tr("Ideal joints (closed form)");
-    const rssp::RsspGeometry g;
     for (int i = 0; i <= 720; ++i) {
       const double deg = 0.5 * i;
-      const auto k = rssp::sliderKinematics(g, deg * std::numbers::pi / 180.0, omega);
+      const auto k = rssp::sliderKinematics(*geometry, deg * std::numbers::pi / 180.0, omega);
       ref.angle_deg.push_back(deg);
       ref.accel_mps2.push_back(k.a_mps2);
       ref.disp_m.push_back(k.x_m);
       ref.vel_mps.push_back(k.v_mps);
     }
+  } else {
+    ref.label = QObject::tr("Ideal joints: no closed form for this study");
   }
-  // The reference curve on any angle grid (closed form exactly; a simulation interpolated).
-  auto idealAt = [&](const std::vector<double>& angles_deg) {
+  // The reference curve on any angle grid (closed form exactly; a simulation interpolated; empty without either).
+  auto idealAt = [&](const std::vector<double>& angles_deg) -> std::vector<double> {
     if (ideal) return sim::sampleAtAngles(ideal->cycle.angle_deg, ideal->cycle.accel_mps2, angles_deg);
+    if (!geometry) return {};
     std::vector<double> rad;
     for (double d : angles_deg) rad.push_back(d * std::numbers::pi / 180.0);
-    return db::idealJointAcceleration(rad, omega);
+    return db::idealJointAcceleration(*geometry, rad, omega);
   };
   out.sources.push_back(ref);
 
@@ -201,7 +240,9 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
   if (sel.experimentId > 0) {
     out.measuredQuadrantMax_m = measuredQuadrantDepths_m(p, sel.experimentId, &out.measuredWearSource);
     try {
-      const db::ExperimentCurve ec = db::experimentCurve(p, sel.experimentId, "accel_x_mps2", 360);
+      // Its MSD against the same closed form as the curve drawn (else its own study's, which says why there is none).
+      const db::ExperimentCurve ec = geometry ? db::experimentCurve(p, sel.experimentId, *geometry, "accel_x_mps2", 360)
+                                              : db::experimentCurve(p, sel.experimentId, "accel_x_mps2", 360);
       const db::ExperimentInfo info = db::loadExperiment(p, sel.experimentId);
       SourceCurves m;
       m.kind = QStringLiteral("experiment");
@@ -236,7 +277,7 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
   for (const Sim& s : sims) {
     const std::vector<double> idealHere = idealAt(s.cycle.angle_deg);
     out.rows.push_back({s.info.scheme_key.toStdString(), "simulation " + std::to_string(s.info.id),
-                        signal::computeCurveStatistics(s.cycle.accel_mps2, &idealHere)});
+                        signal::computeCurveStatistics(s.cycle.accel_mps2, idealHere.empty() ? nullptr : &idealHere)});
     if (&s == ideal) continue;  // already drawn as the reference
     SourceCurves c;
     c.kind = QStringLiteral("simulation");

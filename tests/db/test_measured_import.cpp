@@ -33,7 +33,7 @@ QString writeSteadyCsv(const QTemporaryDir& dir, const char* name, const char* s
   f.precision(17);
   for (int i = 0; i <= 5 * 360; ++i) {
     const double theta = 2 * std::numbers::pi * i / 360.0;
-    const double ideal = idealJointAcceleration({theta}, 2 * std::numbers::pi)[0];
+    const double ideal = idealJointAcceleration(jw::rssp::RsspGeometry{}, {theta}, 2 * std::numbers::pi)[0];  // the reference rig
     f << i / 360.0 << "," << (i % 360) << "," << ideal + offset_mps2 << "\n";
   }
   return path;
@@ -97,7 +97,14 @@ class TestMeasuredImport : public QObject {
     auto p = Project::open(dir.filePath("p.jwdb"));
     const qint64 e2 = importMeasuredFiles(*p, {writeSteadyCsv(dir, "s2.csv", "2", 0.5)}).experiment_ids.at(0);
     const qint64 e3 = importMeasuredFiles(*p, {writeSteadyCsv(dir, "s3.csv", "3", 1.0)}).experiment_ids.at(0);
-    const auto c2 = experimentCurve(*p, e2), c3 = experimentCurve(*p, e3);
+    // The project has no study: no geometry of its own, so no MSD, and a note says why.
+    const auto bare = experimentCurve(*p, e2);
+    QVERIFY(std::isnan(bare.stats.msd_from_ideal_m2ps4));
+    QVERIFY(bare.ideal_mps2.empty());
+    QVERIFY2(bare.notes.back().contains("no study"), qPrintable(bare.notes.back()));
+    // The geometry of the rig the files were written for, given explicitly.
+    const jw::rssp::RsspGeometry rig;
+    const auto c2 = experimentCurve(*p, e2, rig), c3 = experimentCurve(*p, e3, rig);
     QCOMPARE(c2.scheme, QString("2"));
     QCOMPARE(c2.average.curves, std::size_t(1));  // one trial
     QVERIFY(std::abs(c2.steady_speed_radps - 2 * std::numbers::pi) < 1e-9);

@@ -52,7 +52,7 @@ QString writeTrial(const QString& dir, int trial, double offset) {
   f.precision(17);
   for (int i = 0; i <= 5 * 720; ++i) {
     const double theta = 2 * std::numbers::pi * i / 720.0;
-    const double a = db::idealJointAcceleration({theta}, 2 * std::numbers::pi)[0] + offset + 0.3 * std::sin(7 * theta);
+    const double a = db::idealJointAcceleration(rssp::RsspGeometry{}, {theta}, 2 * std::numbers::pi)[0] + offset + 0.3 * std::sin(7 * theta);
     f << i / 720.0 << "," << std::fmod(i * 0.5, 360.0) << "," << a << "\n";
   }
   return path;
@@ -173,7 +173,7 @@ void TestReport::initTestCase() {
     const auto cyc = sim::lastCrankCycle(db::loadSimulationChannels(p, id));
     std::vector<double> rad;
     for (double d : cyc.angle_deg) rad.push_back(d * std::numbers::pi / 180.0);
-    const auto ideal = db::idealJointAcceleration(rad, 2 * std::numbers::pi);
+    const auto ideal = db::idealJointAcceleration(rssp::RsspGeometry{}, rad, 2 * std::numbers::pi);  // the default study's rig
     rows.append(statsJson(signal::computeCurveStatistics(cyc.accel_mps2, &ideal), db::loadSimulation(p, id).scheme_key,
                           QStringLiteral("simulation %1").arg(id)));
   }
