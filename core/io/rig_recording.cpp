@@ -41,8 +41,32 @@ std::string lower(std::string s) {
   return s;
 }
 
+// A line break inside a quoted header cell ("Accel X\n(g)") counts as a space.
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+void trimBack(std::string& s, bool underscores) {
+  while (!s.empty() && (blank(s.back()) || (underscores && s.back() == '_'))) s.pop_back();
+}
+
+// A name written with spaces, as spreadsheets and LabVIEW do ("Accel X",
+// "Crank angle"), becomes ours: lower case, blanks as one '_' ("accel_x").
+std::string normalizeSpacedName(const std::string& name) {
+  if (name.find_first_of(" \t\r\n") == std::string::npos) return name;
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (blank(name[i])) {
+      if (!out.empty() && out.back() != '_') out += '_';
+      while (i + 1 < name.size() && blank(name[i + 1])) ++i;
+    } else {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(name[i])));
+    }
+  }
+  return out;
+}
+
 ColumnSpec interpret(const std::string& file, const RawColumn& col) {
   std::string base = col.header;
+  trimBack(base, false);
   std::string unit;
   bool has_unit = false;
   if (const auto open = base.find('['); open != std::string::npos) {
@@ -51,13 +75,30 @@ ColumnSpec interpret(const std::string& file, const RawColumn& col) {
       throw ParseError(file, col.header_line, col.header_column + open, "unclosed '[' in column name '" + col.header + "'");
     unit = base.substr(open + 1, close - open - 1);
     base = base.substr(0, open);
-    while (!base.empty() && (base.back() == ' ' || base.back() == '_')) base.pop_back();
+    trimBack(base, true);
+    has_unit = true;
+  } else if (const auto paren = base.rfind('('); paren != std::string::npos && base.back() == ')') {
+    // "accel_x (g)", "Time (s)": a unit in round brackets closing the name.
+    unit = base.substr(paren + 1, base.size() - paren - 2);
+    while (!unit.empty() && blank(unit.front())) unit.erase(0, 1);
+    trimBack(unit, false);
+    base = base.substr(0, paren);
+    trimBack(base, true);
     has_unit = true;
   } else if (auto suffix = unitFromNameSuffix(base)) {
     unit = suffix->unit;
     base = base.substr(0, base.size() - suffix->suffix_length);
     has_unit = true;
+  } else if (const auto space = base.find_last_of(" \t\r\n"); space != std::string::npos && space > 0 &&
+                                                               parseUnit(std::string_view(base).substr(space + 1))) {
+    // "accel_x m/s^2": a known unit after the last space (anything else stays
+    // part of the name: "Accel X" has no unit).
+    unit = base.substr(space + 1);
+    base = base.substr(0, space);
+    trimBack(base, true);
+    has_unit = true;
   }
+  base = normalizeSpacedName(base);
   ColumnSpec spec;
   const std::string key = lower(base);
   if (key == "trial") {
@@ -137,7 +178,7 @@ RigRecording buildRigRecording(const std::string& file, std::vector<std::pair<st
     if (s.role == Role::Trial) trial_col = ci;
     if (s.quantity == Quantity::Acceleration) has_accel = true;
   }
-  if (time_col < 0) throw ParseError(file, header_line, 0, "no time column (time_s or time[unit])");
+  if (time_col < 0) throw ParseError(file, header_line, 0, "no time column (time_s, time[unit] or time (unit))");
   if (!has_accel) throw ParseError(file, header_line, 0, "no acceleration channel (e.g. accel_x[m/s^2])");
 
   const std::size_t nrows = columns[time_col].values.size();

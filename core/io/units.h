@@ -15,8 +15,9 @@ struct UnitInfo {
   std::string si_suffix;     // appended to channel names: "s", "rad", "mps2", "m", "mps", ""
 };
 
-// "s", "ms", "deg", "rad", "m/s^2", "g" (9.80665 m/s^2), "mm/s^2", "m", "mm", "um",
-// "m/s", "mm/s"; nullopt for anything else.
+// "s", "ms", "deg" (or the degree sign), "rad", "m/s^2" (or "m/s2", "m/s" with a
+// superscript two), "g" (9.80665 m/s^2), "mm/s^2", "m", "mm", "um" (or with the
+// micro sign), "m/s", "mm/s"; case-sensitive (UTF-8); nullopt for anything else.
 std::optional<UnitInfo> parseUnit(std::string_view unit);
 
 // A unit written as a name suffix ("time_s", "crank_angle_deg", "accel_x_mps2"):
