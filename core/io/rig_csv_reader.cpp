@@ -7,7 +7,7 @@ namespace {
 struct TableLocator : CellLocator {
   explicit TableLocator(const TextTable& t) : table(t) {}
   std::pair<std::size_t, std::size_t> locate(std::size_t row, std::size_t col) const override {
-    return {table.row_line.at(row), table.cellColumn(row, col)};
+    return table.cellPosition(row, col);
   }
   const TextTable& table;
 };

@@ -141,10 +141,14 @@ WearMeasurement parseWearMeasurement(std::string_view text, const std::string& f
     const double f = lengthFactor(t, depth, names[depth].unit);
     for (std::size_t r = 0; r < t.rows(); ++r) {
       WearRegion reg{t.columns[col("region_deg_from")][r], t.columns[col("region_deg_to")][r], t.columns[depth][r] * f};
-      if (!(reg.to_deg > reg.from_deg))
-        throw ParseError(file, t.row_line[r], t.cellColumn(r, col("region_deg_to")), "region end is not after its start");
-      if (reg.max_depth_m < 0)
-        throw ParseError(file, t.row_line[r], t.cellColumn(r, depth), "negative wear depth");
+      if (!(reg.to_deg > reg.from_deg)) {
+        const auto [line, column] = t.cellPosition(r, col("region_deg_to"));
+        throw ParseError(file, line, column, "region end is not after its start");
+      }
+      if (reg.max_depth_m < 0) {
+        const auto [line, column] = t.cellPosition(r, depth);
+        throw ParseError(file, line, column, "negative wear depth");
+      }
       w.max_depth_m = std::max(w.max_depth_m, reg.max_depth_m);
       w.regions.push_back(reg);
     }
