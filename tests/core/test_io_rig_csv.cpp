@@ -116,7 +116,99 @@ class TestIoRigCsv : public QObject {
     QCOMPARE(readRigCsv(path).trials[0].find("accel_z_mps2")->values[1], 2.0);
   }
 
+  // ---- what spreadsheets and DAQ software (LabVIEW) write ----
+  void spreadsheetAllFieldsQuotedUnitsInRoundBrackets() {
+    // Every cell quoted, metadata as one quoted cell padded with empty cells,
+    // names with spaces and units in round brackets.
+    const auto rec = parseRigCsv("\"# rig: RSSP-1\",,\n"
+                                 "\"# sensor: DYTRAN 3097A2, axis x along the guide\",,\n"
+                                 "\"Time (s)\",\"Crank angle (deg)\",\"Accel X (g)\"\n"
+                                 "\"0\",\"0\",\"1\"\n"
+                                 "\"0.25\",\"90\",\"-0.5\"\n",
+                                 "a.csv");
+    QCOMPARE(rec.meta("rig"), std::string("RSSP-1"));
+    QCOMPARE(rec.meta("sensor"), std::string("DYTRAN 3097A2, axis x along the guide"));  // the comma is text
+    const auto& t = rec.trials[0];
+    QCOMPARE(t.angle_source, std::string("crank_angle column"));
+    QCOMPARE(t.find("time_s")->values[1], 0.25);
+    QCOMPARE(t.find("crank_angle_rad")->values[1], std::numbers::pi / 2);
+    QCOMPARE(t.find("accel_x_mps2")->values[0], 9.80665);  // "Accel X (g)" is accel_x in m/s^2
+    QCOMPARE(t.find("accel_x_mps2")->values[1], -0.5 * 9.80665);
+    QCOMPARE(t.channels.size(), std::size_t(3));
+  }
+  void unquotedUnitsInRoundBracketsAndAfterASpace() {
+    const auto rec = parseRigCsv("Time (ms),crank angle (rad),accel_x m/s^2,Accel Y ( mm/s^2 ),disp x mm,Accel Z\n"
+                                 "0,0,1,1000,280,7\n500,2,2,3000,281,8\n",
+                                 "a.csv");
+    const auto& t = rec.trials[0];
+    QCOMPARE(t.find("time_s")->values[1], 0.5);
+    QCOMPARE(t.find("crank_angle_rad")->values[1], 2.0);
+    QCOMPARE(t.find("accel_x_mps2")->values[1], 2.0);
+    QCOMPARE(t.find("accel_y_mps2")->values[1], 3.0);
+    QCOMPARE(t.find("disp_x_m")->values[0], 0.28);
+    QCOMPARE(t.find("accel_z")->values[1], 8.0);  // "Z" is no unit: a channel without one, named as ours
+  }
+  void quotedCellsWithDelimitersDoubledQuotesAndLineBreaks() {
+    // A doubled quote is one quote; a comma or a line break inside quotes is text
+    // (the line break counts as a line: the error below is on line 5).
+    const std::string head = "\"# operator: J. \"\"Jo\"\" O'Brien, lab 2\"\n"
+                             "time_s,crank_angle_deg,\"disp x, along the guide [mm]\",\"Accel X\n(g)\"\n";
+    const auto rec = parseRigCsv(head + "0,0,280,\"1\"\n0.5,\"180\",281,2\n", "a.csv");
+    QCOMPARE(rec.meta("operator"), std::string("J. \"Jo\" O'Brien, lab 2"));
+    QCOMPARE(rec.trials[0].find("accel_x_mps2")->values[1], 2 * 9.80665);
+    QCOMPARE(rec.trials[0].find("disp_x,_along_the_guide_m")->values[1], 0.281);
+    QCOMPARE(rec.trials[0].find("crank_angle_rad")->values[1], std::numbers::pi);
+    expectError(head + "0,0,280,1\n0.5,180,281,\"2x\"\n", 5, 13, "'2x' is not a number");
+  }
+  void quotedSemicolonDecimalCommaBomCrlf() {
+    const std::string text = "\xEF\xBB\xBF\"time [s]\";\"crank_angle [deg]\";\"accel_x [m/s^2]\"\r\n"
+                             "\"0,0\";\"0\";\"1,25\"\r\n\"0,5\";\"90\";\"-2,5\"\r\n";
+    const auto rec = parseRigCsv(text, "a.csv");
+    const auto& t = rec.trials[0];
+    QCOMPARE(t.find("accel_x_mps2")->values[0], 1.25);
+    QCOMPARE(t.find("accel_x_mps2")->values[1], -2.5);
+    QCOMPARE(t.find("time_s")->values[1], 0.5);
+    QCOMPARE(t.find("crank_angle_rad")->values[1], std::numbers::pi / 2);
+  }
+  void quotedTabAndSpaceDelimited() {
+    for (const std::string sep : {"\t", "  "}) {
+      const auto rec = parseRigCsv("\"Time (s)\"" + sep + "\"Crank angle (deg)\"" + sep + "\"Accel X (m/s^2)\"\r\n\"0\"" +
+                                       sep + "\"0\"" + sep + "\"1.5\"\r\n0.1" + sep + "36" + sep + "\" -1e-3 \"\r\n",
+                                   "a.csv");
+      QCOMPARE(rec.trials[0].find("accel_x_mps2")->values[1], -1e-3);
+      QCOMPARE(rec.trials[0].find("time_s")->values[1], 0.1);
+    }
+  }
+  void unquotedFileWithAQuoteInAComment() {
+    // '#' lines are kept as written: a lone '"' there opens nothing.
+    const auto rec = parseRigCsv("# stylus: 0.5\" tip\ntime_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n# 12\" cable\n1,1,2\n",
+                                 "a.csv");
+    QCOMPARE(rec.meta("stylus"), std::string("0.5\" tip"));
+    QCOMPARE(rec.trials[0].find("accel_x_mps2")->values, (std::vector<double>{1, 2}));
+  }
+
   // ---- bad input: one test per case of docs/measured-data.md ----
+  void badQuoteNotClosed() {
+    expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n0.1,3,\"1.2\n0.2,6,1\n", 3, 7, "quote not closed");
+    expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n\"", 3, 1, "quote not closed");  // a lone quote at the end
+    expectError("\"time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n", 1, 1, "quote not closed");
+  }
+  void badTimeNotIncreasingAfterALineBreakInQuotes() {
+    // Found after parsing (by the locator): the line counts the break inside the header's quotes.
+    expectError("\"Time\n(s)\",\"Crank angle (deg)\",\"Accel X (g)\"\n\"0\",\"0\",\"1\"\n \"0\",\"1\",\"1\"\n", 4, 2,
+                "time is not strictly increasing");
+  }
+  void badTextAfterClosingQuote() {
+    expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,\"1\"2\n", 2, 8, "text after the closing quote");
+  }
+  void badEmptyQuotedCell() { expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,\"\",1\n", 2, 3, "empty cell"); }
+  void badQuotedRowWithTooFewCells() {
+    expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n\"0\",\"0\",\"1\"\n\"0.1\",\"3\"\n", 3, 10, "row has 2 cells, the header has 3");
+  }
+  void badUnknownUnitInRoundBrackets() {
+    expectError("\"time_s\",\"accel_x (furlong/s^2)\"\n0,1\n", 1, 11, "unknown unit 'furlong/s^2'");
+  }
+
   void badNonNumericCell() { expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,0,1\n0.1,3,1.2x\n", 3, 7, "'1.2x' is not a number"); }
   void badEmptyCell() { expectError("time_s,crank_angle_deg,accel_x[m/s^2]\n0,,1\n", 2, 3, "empty cell"); }
   void badRowWithTooManyCells() {
