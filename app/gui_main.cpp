@@ -1,6 +1,7 @@
 // jointwear: the workbench GUI. Usage: jointwear [FILE.jwdb | --project PATH] [--help] [--version]
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   jw::ui::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationDisplayName(QStringLiteral("JointWear"));
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/jointwear.svg")));
+  QGuiApplication::setDesktopFileName(QStringLiteral("jointwear"));  // ties the window to jointwear.desktop
 
   // Parsed after QApplication so Qt's own options (-platform, -style, ...) are removed.
   QCommandLineParser parser;
