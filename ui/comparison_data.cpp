@@ -124,6 +124,10 @@ std::array<double, 4> measuredQuadrantDepths_m(db::Project& p, qint64 experiment
   return q;
 }
 
+bool isReferenceStudy(const QByteArray& studyJson) {
+  return QJsonDocument::fromJson(studyJson).object().value("name").toString() == QLatin1String("RSSP reference platform");
+}
+
 ComparisonSelection defaultSelection(db::Project& p) {
   ComparisonSelection sel;
   const auto studies = db::listItems(p, db::ItemKind::Study);
@@ -273,7 +277,6 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
     }
   }
 
-  const size_t firstSimRow = out.rows.size();
   for (const Sim& s : sims) {
     const std::vector<double> idealHere = idealAt(s.cycle.angle_deg);
     out.rows.push_back({s.info.scheme_key.toStdString(), "simulation " + std::to_string(s.info.id),
@@ -306,26 +309,31 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
     out.residuals.push_back(std::move(r));
     out.sources.push_back(std::move(c));
   }
-  // % change between consecutive clearance schemes of the simulations (Scheme 0 is the reference).
-  for (size_t i = firstSimRow; i + 1 < out.rows.size(); ++i)
-    if (out.rows[i].scheme != "0" && out.rows[i].scheme != out.rows[i + 1].scheme) out.changes.push_back({i, i + 1});
+  // The paper's rig: the simulations' study, else the project's first study (what the geometry came from).
+  if (!sims.empty()) {
+    out.referenceRig = std::all_of(sims.begin(), sims.end(), [](const Sim& s) { return isReferenceStudy(s.info.study_json); });
+  } else {
+    const auto studies = db::listItems(p, db::ItemKind::Study);
+    out.referenceRig = !studies.empty() && isReferenceStudy(db::loadStudyJson(p, studies.front().id));
+  }
+  out.changes = signal::tableChanges(out.rows, out.referenceRig);
   if (!out.rows.empty()) out.tableText = QString::fromStdString(signal::formatStatisticsTable(out.rows, out.changes));
   return out;
 }
 
 QString statisticsCsv(const ComparisonData& d) {
   auto num = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 8) : QString(); };
+  // Change rows: "coating: 2 -> 3" in the scheme column, the percentages, and the paper's MSD change.
   QString csv = QStringLiteral(
-      "scheme,source,max_mps2,min_mps2,mean_abs_mps2,rms_mps2,msd_from_ideal_m2ps4\n");
-  auto line = [&](const QString& scheme, const QString& source, const signal::CurveStatistics& s) {
-    csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
+      "scheme,source,max_mps2,min_mps2,mean_abs_mps2,rms_mps2,msd_from_ideal_m2ps4,paper_msd_change_percent\n");
+  auto line = [&](const QString& scheme, const QString& source, const signal::CurveStatistics& s, double paper) {
+    csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8\n")
                .arg(scheme, source, num(s.max_mps2), num(s.min_mps2), num(s.mean_abs_mps2), num(s.rms_mps2),
-                    num(s.msd_from_ideal_m2ps4));
+                    num(s.msd_from_ideal_m2ps4), num(paper));
   };
-  for (const auto& r : d.rows) line(QString::fromStdString(r.scheme), QString::fromStdString(r.source), r.stats);
-  for (const auto& [a, b] : d.changes)
-    line(QString::fromStdString(d.rows[a].scheme + "->" + d.rows[b].scheme), QStringLiteral("change_percent"),
-         signal::percentChange(d.rows[a].stats, d.rows[b].stats));
+  for (const auto& r : d.rows) line(QString::fromStdString(r.scheme), QString::fromStdString(r.source), r.stats, NAN);
+  for (const auto& c : d.changes)
+    line(QString::fromStdString(c.label), QStringLiteral("change_percent"), c.percent, c.paper_msd_percent);
   return csv;
 }
 

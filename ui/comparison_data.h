@@ -58,7 +58,8 @@ struct ComparisonData {
   std::vector<SourceCurves> sources;  // the reference first
   std::vector<ResidualCurve> residuals;
   std::vector<signal::StatisticsRow> rows;
-  std::vector<std::pair<std::size_t, std::size_t>> changes;  // % change rows (from, to)
+  std::vector<signal::StatisticsChange> changes;  // % change rows: core's rule (signal::tableChanges)
+  bool referenceRig = false;  // the study shown is the paper's rig: the paper's figures go beside ours
   QString tableText;  // core's plain-text Table 7
   QStringList notes;  // what was used, what was missing
   // The socket wear maps of the selected simulations (one per simulation that has one, in
@@ -87,7 +88,12 @@ std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
 // The quadrant depths of an experiment's "regions" wear measurements (NaN where none).
 std::array<double, 4> measuredQuadrantDepths_m(db::Project& project, qint64 experimentId, QString* sourceFile = nullptr);
 
-// Table 7 as CSV (header, rows, change rows).
+// Whether a study JSON is the paper's rig: the reference study's name
+// (resources/studies/rssp-reference.json, the study of a new project).
+bool isReferenceStudy(const QByteArray& studyJson);
+
+// Table 7 as CSV (header, rows, change rows; change rows name what they compare, and
+// carry the paper's MSD change where it has one).
 QString statisticsCsv(const ComparisonData& data);
 
 }  // namespace jw::ui

@@ -228,9 +228,13 @@ void ComparisonView::fillTable() {
     put(scheme, QString::fromStdString(r.source), r.stats, false,
         schemeColour(scheme, r.source.rfind("experiment", 0) == 0));
   }
-  for (const auto& [a, b] : data_.changes)
-    put(QString::fromStdString(data_.rows[a].scheme + " → " + data_.rows[b].scheme), tr("change"),
-        signal::percentChange(data_.rows[a].stats, data_.rows[b].stats), true, {});
+  // Change rows as core labels them ("coating: 2 -> 3"); the paper's figure in the source column.
+  for (const auto& c : data_.changes) {
+    QString source = tr("change, %1 → %2")
+                         .arg(QString::fromStdString(data_.rows[c.from].source), QString::fromStdString(data_.rows[c.to].source));
+    if (std::isfinite(c.paper_msd_percent)) source += tr("; paper: MSD %1 %").arg(c.paper_msd_percent, 0, 'f', 2);
+    put(QString::fromStdString(c.label).replace(QStringLiteral("->"), QStringLiteral("→")), source, c.percent, true, {});
+  }
   table_->resizeColumnsToContents();
   table_->horizontalHeader()->setStretchLastSection(true);
 }

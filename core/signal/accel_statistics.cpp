@@ -33,8 +33,12 @@ CurveStatistics percentChange(const CurveStatistics& f, const CurveStatistics& t
           percentChange(f.msd_from_ideal_m2ps4, t.msd_from_ideal_m2ps4)};
 }
 
-std::string formatStatisticsTable(const std::vector<StatisticsRow>& rows,
-                                  const std::vector<std::pair<std::size_t, std::size_t>>& changes) {
+namespace {
+
+// "simulation 7" -> "simulation": rows of one kind are compared with each other.
+std::string sourceKind(const std::string& source) { return source.substr(0, source.find(' ')); }
+
+std::string tableHead(const std::vector<StatisticsRow>& rows) {
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-8s %-18s %12s %12s %12s %12s %14s\n", "scheme", "source", "max[m/s^2]",
@@ -46,6 +50,74 @@ std::string formatStatisticsTable(const std::vector<StatisticsRow>& rows,
                   r.stats.msd_from_ideal_m2ps4);
     out += buf;
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<StatisticsChange> tableChanges(const std::vector<StatisticsRow>& rows, bool referenceRig) {
+  std::vector<StatisticsChange> out;
+  auto add = [&](StatisticsChange::Kind kind, std::size_t from, std::size_t to, std::string label) {
+    StatisticsChange c;
+    c.kind = kind;
+    c.from = from;
+    c.to = to;
+    c.label = std::move(label);
+    c.percent = percentChange(rows[from].stats, rows[to].stats);
+    if (kind == StatisticsChange::Kind::Coating && referenceRig) c.paper_msd_percent = kPaperCoatingMsdChange_percent;
+    out.push_back(std::move(c));
+  };
+  // Always from Scheme 2 to Scheme 3: the rows' order (selection, storage) must not flip the sign.
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].scheme != "2") continue;
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      if (rows[j].scheme == "3" && sourceKind(rows[j].source) == sourceKind(rows[i].source))
+        add(StatisticsChange::Kind::Coating, i, j, "coating: 2 -> 3");
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (sourceKind(rows[i].source) != "experiment") continue;
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      if (sourceKind(rows[j].source) == "simulation" && rows[j].scheme == rows[i].scheme)
+        add(StatisticsChange::Kind::MeasuredToSimulated, i, j, "measured -> simulation: " + rows[i].scheme);
+  }
+  return out;
+}
+
+std::string describeChange(const StatisticsChange& c) {
+  char buf[160];
+  if (c.kind == StatisticsChange::Kind::Coating)
+    std::snprintf(buf, sizeof buf, "coating (Scheme 2 -> 3): MSD %+.2f %%", c.percent.msd_from_ideal_m2ps4);
+  else
+    std::snprintf(buf, sizeof buf, "%s: MSD %+.2f %%", c.label.c_str(), c.percent.msd_from_ideal_m2ps4);
+  std::string out = buf;
+  if (std::isfinite(c.paper_msd_percent)) {
+    std::snprintf(buf, sizeof buf, " (paper: %.2f %%)", c.paper_msd_percent);
+    out += buf;
+  }
+  return out;
+}
+
+std::string formatStatisticsTable(const std::vector<StatisticsRow>& rows, const std::vector<StatisticsChange>& changes) {
+  std::string out = tableHead(rows);
+  char buf[320];
+  for (const auto& ch : changes) {
+    const auto& c = ch.percent;
+    std::snprintf(buf, sizeof buf, "%-27s %11.2f%% %11.2f%% %11.2f%% %11.2f%% %13.2f%%", ch.label.c_str(), c.max_mps2,
+                  c.min_mps2, c.mean_abs_mps2, c.rms_mps2, c.msd_from_ideal_m2ps4);
+    out += buf;
+    if (std::isfinite(ch.paper_msd_percent)) {
+      std::snprintf(buf, sizeof buf, "  (paper: MSD %.2f%%)", ch.paper_msd_percent);
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string formatStatisticsTable(const std::vector<StatisticsRow>& rows,
+                                  const std::vector<std::pair<std::size_t, std::size_t>>& changes) {
+  std::string out = tableHead(rows);
+  char buf[256];
   for (const auto& [from, to] : changes) {
     const auto c = percentChange(rows.at(from).stats, rows.at(to).stats);
     const std::string label = rows[from].scheme + "->" + rows[to].scheme;

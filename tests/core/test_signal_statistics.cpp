@@ -44,6 +44,32 @@ class TestSignalStatistics : public QObject {
     QVERIFY(text.find("-50.00%") != std::string::npos);
     QCOMPARE(std::count(text.begin(), text.end(), '\n'), 4L);
   }
+  void changeRowsGoFromScheme2To3WhateverTheOrder() {
+    // Rows as a selection may order them: Scheme 3 before Scheme 2, and a measured Scheme 2.
+    CurveStatistics s2{5, -5, 2, 2.5, 0.409 * 0.409}, s3{4, -4, 1.8, 2.2, 0.259 * 0.259}, m2{5.2, -5, 2, 2.6, 0.2};
+    const std::vector<StatisticsRow> rows = {
+        {"3", "simulation 9", s3}, {"2", "simulation 8", s2}, {"2", "experiment 1", m2}};
+    const auto changes = tableChanges(rows, true);
+    QCOMPARE(changes.size(), std::size_t(2));
+    QVERIFY(changes[0].kind == StatisticsChange::Kind::Coating);
+    QCOMPARE(changes[0].from, std::size_t(1));
+    QCOMPARE(changes[0].to, std::size_t(0));
+    QCOMPARE(changes[0].label, std::string("coating: 2 -> 3"));
+    QVERIFY(std::abs(changes[0].percent.msd_from_ideal_m2ps4 - (-59.8992)) < 1e-3);
+    QCOMPARE(changes[0].paper_msd_percent, kPaperCoatingMsdChange_percent);
+    QCOMPARE(describeChange(changes[0]), std::string("coating (Scheme 2 -> 3): MSD -59.90 % (paper: -57.89 %)"));
+    QVERIFY(changes[1].kind == StatisticsChange::Kind::MeasuredToSimulated);
+    QCOMPARE(changes[1].from, std::size_t(2));
+    QCOMPARE(changes[1].to, std::size_t(1));
+    QVERIFY(std::isnan(changes[1].paper_msd_percent));
+    // Another rig: no paper figure. The table names the change in words.
+    QVERIFY(std::isnan(tableChanges(rows, false)[0].paper_msd_percent));
+    const auto text = formatStatisticsTable(rows, changes);
+    QVERIFY(text.find("coating: 2 -> 3") != std::string::npos);
+    QVERIFY(text.find("(paper: MSD -57.89%)") != std::string::npos);
+    QVERIFY(text.find("3 -> 2") == std::string::npos);
+    QCOMPARE(std::count(text.begin(), text.end(), '\n'), 6L);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestSignalStatistics)

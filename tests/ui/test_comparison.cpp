@@ -202,7 +202,29 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   v->copyStatistics();
   const QString text = QApplication::clipboard()->text();
   QVERIFY2(text.contains("rms") && text.contains("simulation") && text.contains("experiment"), qPrintable(text));
-  QVERIFY(text.contains("2->3"));
+  // The coating's change, Scheme 2 -> 3 of the simulations as the paper defines it, never 3 -> 2; the
+  // reference study: the paper's figure beside it.
+  QVERIFY2(text.contains("coating: 2 -> 3"), qPrintable(text));
+  QVERIFY2(!text.contains("3 -> 2") && !text.contains("3->2"), qPrintable(text));
+  QVERIFY2(text.contains("paper: MSD -57.89%"), qPrintable(text));
+  const auto& data = v->data();
+  QVERIFY(data.referenceRig);
+  bool coating = false;
+  for (const auto& c : data.changes) {
+    QVERIFY(data.rows[c.to].scheme != "2" || data.rows[c.from].scheme != "3");
+    if (c.kind != jw::signal::StatisticsChange::Kind::Coating) continue;
+    coating = true;
+    QCOMPARE(data.rows[c.from].scheme, std::string("2"));
+    QCOMPARE(data.rows[c.to].scheme, std::string("3"));
+    const double s2 = data.rows[c.from].stats.msd_from_ideal_m2ps4, s3 = data.rows[c.to].stats.msd_from_ideal_m2ps4;
+    QVERIFY(std::abs(c.percent.msd_from_ideal_m2ps4 - 100.0 * (s3 - s2) / s2) < 1e-9);
+    QCOMPARE(c.paper_msd_percent, -57.89);
+  }
+  QVERIFY(coating);
+  bool coatingRowShown = false;
+  for (int r = 0; r < t->rowCount(); ++r)
+    if (t->item(r, 0)->text() == QStringLiteral("coating: 2 → 3")) coatingRowShown = t->item(r, 1)->text().contains("paper");
+  QVERIFY(coatingRowShown);
   const QString csv = dir_.filePath("table.csv");
   QVERIFY(v->exportStatisticsCsv(csv));
   QFile cf(csv);

@@ -236,7 +236,8 @@ void TestReport::pdfHasTheExpectedPagesTextFontsAndVectorCharts() {
         QStringLiteral("joints.C.radial_clearance_m"), QStringLiteral("Pa"), QStringLiteral("Measured data"),
         QStringLiteral("rig_trial1.csv"), QStringLiteral("rig_trial2.csv"), QStringLiteral("Trimming and averaging"),
         QStringLiteral("Slider acceleration over one crank cycle"), QStringLiteral("crank angle [deg]"),
-        QStringLiteral("Acceleration statistics (Table 7)"), QStringLiteral("change,"),
+        QStringLiteral("Acceleration statistics (Table 7)"), QStringLiteral("change,"), QStringLiteral("coating:"),
+        QStringLiteral("57.89"),
         QStringLiteral("Maximum wear depth per quadrant"), QStringLiteral("7.3"), QStringLiteral("Loop closure"),
         QStringLiteral("guide_friction"), QStringLiteral("sensor_resonance"), QStringLiteral("page 1 of"),
         QStringLiteral("no wear map")})
@@ -293,10 +294,27 @@ void TestReport::csvNumbersEqualTheDatabase() {
     QCOMPARE(stats[i + 1][1], o2["source"].toString());
     for (int k = 0; k < 5; ++k) QCOMPARE(stats[i + 1][2 + k].toDouble(), o2[keys[k]].toDouble());
   }
-  // % changes: Scheme 2 -> 3 of the simulations, and measured -> simulated scheme 2.
+  // % changes: the coating, Scheme 2 -> 3 of the simulations (S3 - S2) / S2 with the paper's figure
+  // (the default study is the paper's rig), then measured -> simulated scheme 2.
   const auto changes = readCsv(d.filePath("statistics_changes.csv"));
-  QVERIFY(changes.size() >= 3);
-  QVERIFY(changes[0][4].contains("[%]"));
+  QCOMPARE(changes.size(), std::size_t(3));
+  QCOMPARE(changes[0], (QStringList{"change", "from_scheme", "from_source", "to_scheme", "to_source", "max_change[%]",
+                                    "min_change[%]", "mean_abs_change[%]", "rms_change[%]", "msd_from_ideal_change[%]",
+                                    "paper_msd_from_ideal_change[%]"}));
+  QCOMPARE(changes[1][0], QStringLiteral("coating: 2 -> 3"));
+  QCOMPARE(changes[1][1], QStringLiteral("2"));
+  QCOMPARE(changes[1][3], QStringLiteral("3"));
+  auto storedMsd = [&](const QString& source) {
+    for (const QJsonValue& v : rows)
+      if (v.toObject()["source"].toString() == source) return v.toObject()["msd_from_ideal_m2ps4"].toDouble();
+    return NAN;
+  };
+  const double s2 = storedMsd(changes[1][2]), s3 = storedMsd(changes[1][4]);
+  QVERIFY(std::abs(changes[1][9].toDouble() - 100.0 * (s3 - s2) / s2) < 1e-9 * std::max(1.0, std::abs(changes[1][9].toDouble())));
+  QCOMPARE(changes[1][10].toDouble(), -57.89);
+  QCOMPARE(changes[2][0], QStringLiteral("measured -> simulation: 2"));
+  QVERIFY(changes[2][2].startsWith("experiment") && changes[2][4].startsWith("simulation"));
+  QVERIFY(changes[2][10].isEmpty());
 
   // Plotted series: the scheme 2 curve is the stored channel's last revolution, value for value.
   const auto channels = db::loadSimulationChannels(*project_, sim2_);

@@ -105,12 +105,14 @@ std::vector<QStringList> statisticsRows(const ReportData& d, std::vector<bool>* 
                     num(r.stats.rms_mps2), num(r.stats.msd_from_ideal_m2ps4)});
     bold->push_back(false);
   }
-  for (const auto& [a, b] : d.changes) {
-    const auto c = signal::percentChange(d.rows[a].stats, d.rows[b].stats);
-    auto pc = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) + QStringLiteral(" %") : QStringLiteral("—"); };
-    rows.push_back({QStringLiteral("%1 → %2").arg(d.rows[a].scheme, d.rows[b].scheme),
-                    QObject::tr("change, %1 → %2").arg(d.rows[a].source, d.rows[b].source), pc(c.max_mps2), pc(c.min_mps2),
-                    pc(c.mean_abs_mps2), pc(c.rms_mps2), pc(c.msd_from_ideal_m2ps4)});
+  auto pc = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) + QStringLiteral(" %") : QStringLiteral("—"); };
+  for (const auto& ch : d.changes) {
+    const auto& c = ch.percent;
+    QString msd = pc(c.msd_from_ideal_m2ps4);
+    if (std::isfinite(ch.paper_msd_percent)) msd += QObject::tr(" (paper: %1)").arg(pc(ch.paper_msd_percent));
+    rows.push_back({QString::fromStdString(ch.label).replace(QStringLiteral("->"), QStringLiteral("→")),
+                    QObject::tr("change, %1 → %2").arg(d.rows[ch.from].source, d.rows[ch.to].source), pc(c.max_mps2),
+                    pc(c.min_mps2), pc(c.mean_abs_mps2), pc(c.rms_mps2), msd});
     bold->push_back(true);
   }
   return rows;
@@ -238,9 +240,12 @@ std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const 
     std::vector<bool> bold;
     const auto rows = statisticsRows(d, &bold);
     out.push_back(html(
-        para(d.rowsFromDatabase ? QObject::tr("As stored with the comparison. Change rows: 100 (to − from) / |from|.")
-                                : QObject::tr("Computed from the stored curves (the comparison stored none). Change "
-                                              "rows: 100 (to − from) / |from|.")) +
+        para((d.rowsFromDatabase ? QObject::tr("As stored with the comparison.")
+                                 : QObject::tr("Computed from the stored curves (the comparison stored none).")) +
+             QObject::tr(" Change rows: 100 (to − from) / |from|; the coating's effect from Scheme 2 (uncoated) to "
+                         "Scheme 3 (coated), as in the paper; measured against simulated of the same scheme.") +
+             (d.referenceRig ? QObject::tr(" The paper's figure: the coating cut the measured MSD by 57.89 %.")
+                             : QString())) +
         tableHtml({QObject::tr("scheme"), QObject::tr("source"), QObject::tr("max [m/s²]"), QObject::tr("min [m/s²]"),
                    QObject::tr("mean |a| [m/s²]"), QObject::tr("RMS [m/s²]"), QObject::tr("MSD from ideal [m²/s⁴]")},
                   rows, bold)));
@@ -558,11 +563,13 @@ std::map<QString, QByteArray> buildCsv(const ReportData& d) {
                          "msd_from_ideal[m^2/s^4]"});
     for (const auto& r : d.rows) c += csvLine(QStringList{r.scheme, r.source} + statsFields(r.stats));
     files["statistics.csv"] = c.toUtf8();
-    QString ch = csvLine({"from_scheme", "from_source", "to_scheme", "to_source", "max_change[%]", "min_change[%]",
-                          "mean_abs_change[%]", "rms_change[%]", "msd_from_ideal_change[%]"});
-    for (const auto& [a, b] : d.changes)
-      ch += csvLine(QStringList{d.rows[a].scheme, d.rows[a].source, d.rows[b].scheme, d.rows[b].source} +
-                    statsFields(signal::percentChange(d.rows[a].stats, d.rows[b].stats)));
+    QString ch = csvLine({"change", "from_scheme", "from_source", "to_scheme", "to_source", "max_change[%]",
+                          "min_change[%]", "mean_abs_change[%]", "rms_change[%]", "msd_from_ideal_change[%]",
+                          "paper_msd_from_ideal_change[%]"});
+    for (const auto& c : d.changes)
+      ch += csvLine(QStringList{QString::fromStdString(c.label), d.rows[c.from].scheme, d.rows[c.from].source,
+                                d.rows[c.to].scheme, d.rows[c.to].source} +
+                    statsFields(c.percent) + QStringList{csvNum(c.paper_msd_percent)});
     files["statistics_changes.csv"] = ch.toUtf8();
   }
   {

@@ -212,18 +212,11 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     out.rows = computed;
     out.notes << QObject::tr("the comparison stored no statistics: the table is computed from the stored curves");
   }
-  // % changes: measured -> simulation of the same scheme; between consecutive clearance schemes of one source kind.
-  for (size_t i = 0; i < out.rows.size(); ++i) {
-    if (!out.rows[i].source.startsWith(QLatin1String("experiment"))) continue;
-    for (size_t j = 0; j < out.rows.size(); ++j)
-      if (out.rows[j].source.startsWith(QLatin1String("simulation")) && out.rows[j].scheme == out.rows[i].scheme)
-        out.changes.push_back({i, j});
-  }
-  for (size_t i = 0; i + 1 < out.rows.size(); ++i) {
-    const auto kind = [&](size_t k) { return out.rows[k].source.section(QLatin1Char(' '), 0, 0); };
-    if (kind(i) == kind(i + 1) && out.rows[i].scheme != QLatin1String("0") && out.rows[i].scheme != out.rows[i + 1].scheme)
-      out.changes.push_back({i, i + 1});
-  }
+  // % changes: the workbench's rule (coating 2 -> 3, measured -> simulation), on whichever rows are shown.
+  out.referenceRig = shown.referenceRig;
+  std::vector<signal::StatisticsRow> coreRows;
+  for (const auto& r : out.rows) coreRows.push_back({r.scheme.toStdString(), r.source.toStdString(), r.stats});
+  out.changes = signal::tableChanges(coreRows, out.referenceRig);
 
   out.loopClosure = findLoopClosure(stored);
   return out;

@@ -80,7 +80,8 @@ struct ReportData {
   std::vector<Series> residuals;  // measured - simulation, or simulation - reference
   std::vector<StatisticsRow> rows;
   bool rowsFromDatabase = false;  // true: the rows are the ones stored with the comparison
-  std::vector<std::pair<std::size_t, std::size_t>> changes;  // % change rows (from, to)
+  std::vector<signal::StatisticsChange> changes;  // % change rows: core's rule (signal::tableChanges)
+  bool referenceRig = false;  // the comparison is of the paper's rig: the paper's figures beside ours
   QJsonObject loopClosure;  // the explain block (rms_before_mps2, ...), empty if none
   QStringList notes;        // what was missing or skipped
   double crankSpeed_rpm = 60.0;
