@@ -304,7 +304,7 @@ void TestReport::csvNumbersEqualTheDatabase() {
   QCOMPARE(changes[1][0], QStringLiteral("coating: 2 -> 3"));
   QCOMPARE(changes[1][1], QStringLiteral("2"));
   QCOMPARE(changes[1][3], QStringLiteral("3"));
-  auto storedMsd = [&](const QString& source) {
+  auto storedMsd = [&](const QString& source) -> double {
     for (const QJsonValue& v : rows)
       if (v.toObject()["source"].toString() == source) return v.toObject()["msd_from_ideal_m2ps4"].toDouble();
     return NAN;
