@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QPointer>
+#include <QRegularExpression>
 #include <QThread>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
@@ -31,23 +32,29 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <set>
+
+#include "ui/report/wear_colours.h"
 
 namespace jw::ui {
 
 namespace {
 
-// Blue (low) to red (high), the usual convention of wear-depth maps.
-vtkSmartPointer<vtkLookupTable> makeLookupTable() {
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetNumberOfTableValues(256);
-  lut->SetHueRange(0.667, 0.0);
-  lut->SetSaturationRange(0.85, 0.85);
-  lut->SetValueRange(0.95, 0.95);
-  lut->Build();
-  return lut;
+// A bar title "quantity [unit]" or "quantity (unit)" naming a length unit ("wear depth [µm]"):
+// the quantity and the metres per unit of the scalars, so that the bar can pick a unit that
+// suits the values (report::wearScale). False for other titles.
+bool splitLengthTitle(const QString& title, QString* quantity, double* metresPerUnit) {
+  static const QRegularExpression re(QStringLiteral(R"(^(.*\S)\s*[\[(]\s*([^\])]+?)\s*[\])]\s*$)"));
+  const QRegularExpressionMatch m = re.match(title);
+  if (!m.hasMatch()) return false;
+  const double f = report::metresPerLengthUnit(m.captured(2));
+  if (!std::isfinite(f)) return false;
+  *quantity = m.captured(1);
+  *metresPerUnit = f;
+  return true;
 }
 
 // A small triad in the lower-left corner, in its own renderer whose camera follows
@@ -157,7 +164,7 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent) {
   window_->AddObserver(vtkCommand::WindowIsCurrentEvent, isCurrent);
 
   mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper_->SetLookupTable(makeLookupTable());
+  mapper_->SetLookupTable(report::makeViridisLookupTable(0.0, 1.0));  // the report's colour map too
   mapper_->SetColorModeToMapScalars();
   mapper_->SetScalarModeToUsePointFieldData();
   mapper_->ScalarVisibilityOn();
@@ -173,9 +180,9 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent) {
   scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   scalarBar_->SetLookupTable(mapper_->GetLookupTable());
   scalarBar_->SetNumberOfLabels(5);
-  scalarBar_->SetLabelFormat("%.0f");
-  scalarBar_->SetPosition(0.84, 0.08);
-  scalarBar_->SetWidth(0.12);
+  scalarBar_->SetLabelFormat("%.3g");
+  scalarBar_->SetPosition(0.82, 0.08);
+  scalarBar_->SetWidth(0.15);
   scalarBar_->SetHeight(0.68);
   scalarBar_->SetBarRatio(0.3);
   scalarBar_->UnconstrainedFontSizeOn();
@@ -241,7 +248,19 @@ void VtkView::setSurface(vtkPolyData* surface, const QString& scalarName, const 
       if (range[1] <= range[0]) range[1] = range[0] + 1.0;  // a uniform field still needs a bar
       mapper_->SetScalarRange(range);
       mapper_->GetLookupTable()->SetRange(range);
-      scalarBar_->SetTitle(barTitle.toUtf8().constData());
+      QString quantity;
+      double metresPerUnit = 1.0;
+      if (splitLengthTitle(barTitle, &quantity, &metresPerUnit)) {
+        // A length: the bar in nm, µm or mm as the values suit, with its own table over that range
+        // (the same colours as the mapper's), unit on its own line so a narrow view does not cut it.
+        report::setUpWearBar(scalarBar_,
+                             report::wearScale(range[0] * metresPerUnit, range[1] * metresPerUnit, quantity), true);
+      } else {
+        scalarBar_->SetLookupTable(mapper_->GetLookupTable());
+        scalarBar_->UseCustomLabelsOff();
+        scalarBar_->SetLabelFormat("%.3g");
+        scalarBar_->SetTitle(barTitle.toUtf8().constData());
+      }
       scalarBar_->VisibilityOn();
     } else {
       scalarBar_->VisibilityOff();

@@ -30,6 +30,8 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "ui/report/wear_colours.h"
+
 namespace jw::report {
 
 bool canOpenXDisplay(const char* name);  // x_display.cpp
@@ -103,19 +105,21 @@ QImage renderWearMap(const results::WearMap& m, int width, int height, QString* 
   }
   // The lat-long grid on the unit sphere (rows: polar angle about z, columns: azimuth),
   // the seam column repeated so the quads close.
+  // Depths in the bar's unit (nm, µm or mm, as the deepest point suits: report::wearScale).
+  double max_m = 0.0;
+  for (double d : m.depth_m)
+    if (std::isfinite(d)) max_m = std::max(max_m, d);
+  const WearScale scale = wearScale(0.0, max_m);
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> depth;
-  depth->SetName("depth_um");
+  depth->SetName("wear_depth");
   const int cols = m.columns + 1;
-  double maxUm = 0.0;
   for (int r = 0; r < m.rows; ++r) {
     const double th = std::numbers::pi * r / (m.rows - 1);
     for (int c = 0; c < cols; ++c) {
       const double ph = 2.0 * std::numbers::pi * c / m.columns;
       pts->InsertNextPoint(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-      const double d = 1e6 * m.depth_m[static_cast<size_t>(r) * m.columns + (c % m.columns)];
-      depth->InsertNextValue(d);
-      maxUm = std::max(maxUm, d);
+      depth->InsertNextValue(m.depth_m[static_cast<size_t>(r) * m.columns + (c % m.columns)] / scale.metresPerUnit);
     }
   }
   vtkNew<vtkCellArray> quads;
@@ -132,11 +136,8 @@ QImage renderWearMap(const results::WearMap& m, int width, int height, QString* 
   normals->SetInputData(mesh);
   normals->Update();
 
-  vtkNew<vtkLookupTable> lut;
-  lut->SetRange(0.0, maxUm > 0 ? maxUm : 1.0);
-  lut->SetHueRange(0.667, 0.0);  // blue (unworn) to red (deepest)
-  lut->SetNumberOfTableValues(256);
-  lut->Build();
+  // The workbench's colour map (viridis, report/wear_colours.h): screen and paper match.
+  const vtkSmartPointer<vtkLookupTable> lut = makeViridisLookupTable(scale.lo, scale.hi);
 
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
@@ -150,10 +151,7 @@ QImage renderWearMap(const results::WearMap& m, int width, int height, QString* 
   barRen->SetViewport(0.82, 0.0, 1.0, 1.0);
   barRen->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkScalarBarActor> bar;
-  bar->SetLookupTable(lut);
-  bar->SetTitle("depth [um]");
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%.3g");
+  setUpWearBar(bar, scale, true);  // "wear depth" over "(µm)": the title fits the bar's strip
   bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
   bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
   bar->GetTitleTextProperty()->SetFontSize(28);
