@@ -13,46 +13,55 @@ void printHelp(std::ostream& os) {
      << " - clearance spherical joint dynamics and wear, headless\n\n"
         "Usage: jointwear-cli COMMAND [ARGS...]\n"
         "       jointwear-cli --help | --version\n"
-        "       jointwear-cli COMMAND --help\n\nCommands:\n";
+        "       jointwear-cli COMMAND --help   (every option of COMMAND, with its default)\n\nCommands:\n";
   for (const auto& [name, c] : jw::cli::registry()) os << "  " << c.usage << "\n      " << c.summary << "\n";
+  os << "\n" << jw::cli::exitCodesHelp();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace jw::cli;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     printHelp(std::cerr);
-    return 2;
+    return kExitUsage;
   }
   const std::string& first = args[0];
   if (first == "--help" || first == "-h" || first == "help") {
+    if (first == "help" && args.size() > 1) {
+      auto it = registry().find(args[1]);
+      if (it != registry().end()) {
+        std::cout << commandHelp(it->second);
+        return kExitOk;
+      }
+    }
     printHelp(std::cout);
-    return 0;
+    return kExitOk;
   }
   if (first == "--version") {
     std::cout << "jointwear-cli " << jw::kVersion << "\n";
-    return 0;
+    return kExitOk;
   }
-  auto it = jw::cli::registry().find(first);
-  if (it == jw::cli::registry().end()) {
+  auto it = registry().find(first);
+  if (it == registry().end()) {
     std::cerr << "jointwear-cli: unknown command or option '" << first << "' (see jointwear-cli --help)\n";
-    return 2;
+    return kExitUsage;
   }
-  std::vector<std::string> rest(args.begin() + 1, args.end());
-  for (const auto& a : rest)
-    if (a == "--help" || a == "-h") {
-      std::cout << "Usage: jointwear-cli " << it->second.usage << "\n" << it->second.summary << "\n";
-      return 0;
-    }
+  const CliCommand& command = it->second;
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
-    return it->second.run(rest);
-  } catch (const jw::cli::UsageError& e) {
-    std::cerr << "jointwear-cli " << first << ": " << e.what() << "\nUsage: jointwear-cli " << it->second.usage
-              << "\n";
-    return 2;
+    const Args parsed(command, rest);
+    if (parsed.helpRequested()) {
+      std::cout << commandHelp(command);
+      return kExitOk;
+    }
+    return command.run(parsed);
+  } catch (const UsageError& e) {
+    std::cerr << "jointwear-cli " << first << ": " << e.what() << "\nUsage: jointwear-cli " << command.usage << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "jointwear-cli " << first << ": error: " << e.what() << "\n";
-    return 1;
+    return kExitError;
   }
 }

@@ -20,12 +20,12 @@ double rms(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size()));
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"study", "scheme", "repeat"}, {"no-reference"});
+int run(const Args& a) {
+  if (!a.positional().empty()) throw UsageError("bench takes no positional argument");
+  const int scheme = a.intValue("scheme", 2, 0);
+  const int repeat = a.intValue("repeat", 5, 1, 100000);
   const std::string path = a.value("study").value_or(findBundledStudy("rssp-reference.json"));
-  const int scheme = a.intValue("scheme", 2);
-  const int repeat = a.intValue("repeat", 5);
-  if (repeat < 1) throw UsageError("--repeat must be at least 1");
+  checkInputFile(path, "study file");
   study::Study st = study::loadStudyFile(path, scheme);
   std::vector<double> cycleWall;
   sim::RunResult last;
@@ -54,7 +54,13 @@ int run(const std::vector<std::string>& argv) {
 
 const CliRegistration reg({"bench", "bench [--study STUDY.json] [--scheme N] [--repeat R] [--no-reference]",
                            "Time one steady crank cycle and check the default tolerance against a 100x tighter one "
-                           "(--no-reference: timing only, for profilers).", run});
+                           "(--no-reference: timing only, for profilers).",
+                           {},
+                           {{"study", "STUDY.json", "The study", "the bundled rssp-reference.json"},
+                            {"scheme", "N", "Scheme of the study", "2"},
+                            {"repeat", "R", "Timed runs, at least 1", "5"},
+                            {"no-reference", "", "Skip the run at 100 times tighter tolerance (timing only)", ""}},
+                           run});
 
 }  // namespace
 }  // namespace jw::cli

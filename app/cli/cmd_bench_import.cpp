@@ -44,15 +44,15 @@ std::uint64_t writeCsv(const std::string& path, double target_mb) {
   return static_cast<std::uint64_t>(out.tellp());
 }
 
-int run(const std::vector<std::string>& argv) {
-  jw::cli::Args args(argv, {"mb"}, {});
+int run(const jw::cli::Args& args) {
   if (args.positional().size() != 1) throw jw::cli::UsageError("expected one DIR");
+  const double targetMb = args.doubleValue("mb", 100.0, 0.0, 1e6, true);
   const std::filesystem::path dir(args.positional()[0]);
-  std::filesystem::create_directories(dir);
+  jw::cli::checkOutputDir(dir.string());
   const std::string csv = (dir / "bench-rig.csv").string();
   const std::string project = (dir / "bench.jwdb").string();
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(project + suffix);
-  const std::uint64_t bytes = writeCsv(csv, args.doubleValue("mb", 100.0));
+  const std::uint64_t bytes = writeCsv(csv, targetMb);
   const double mb = static_cast<double>(bytes) / 1e6;
   std::cout << "wrote " << csv << ": " << mb << " MB\n";
 
@@ -71,7 +71,10 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const jw::cli::CliRegistration reg({"bench-import", "bench-import DIR [--mb 100]",
-                                    "Generate a large rig CSV in DIR and measure the import rate.", run});
+const jw::cli::CliRegistration reg({"bench-import", "bench-import DIR [--mb MB]",
+                                    "Generate a large rig CSV in DIR and measure the import rate.",
+                                    {{"DIR", "Folder for bench-rig.csv and bench.jwdb (created if missing)."}},
+                                    {{"mb", "MB", "Size of the generated CSV, MB", "100"}},
+                                    run});
 
 }  // namespace

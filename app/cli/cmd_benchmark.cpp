@@ -12,13 +12,14 @@
 namespace jw::cli {
 namespace {
 
-int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"out", "study"}, {});
+int run(const Args& a) {
   if (a.positional().size() != 1 || a.positional()[0] != "iftomm") throw UsageError("expected the benchmark name: iftomm");
+  const std::string out = a.require("out");
   const std::string studyPath = a.value("study").value_or(findBundledStudy("iftomm-spatial-slider-crank.json"));
+  checkInputFile(studyPath, "study file");
+  checkOutputFile(out);
   const study::Study st = study::loadStudyFile(studyPath, std::nullopt);
   const sim::RunResult r = sim::runStudy(st);
-  const std::string out = a.require("out");
   std::ofstream f(out);
   if (!f) throw std::runtime_error(out + ": cannot write");
   f << "time_s,slider_x_m\n" << std::setprecision(15);
@@ -28,8 +29,12 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const CliRegistration reg({"benchmark", "benchmark iftomm --out FILE.csv",
-                           "Run the IFToMM spatial rigid slider-crank benchmark (0..5 s, free, gravity).", run});
+const CliRegistration reg({"benchmark", "benchmark iftomm --out FILE.csv [--study STUDY.json]",
+                           "Run the IFToMM spatial rigid slider-crank benchmark (0..5 s, free, gravity).",
+                           {{"iftomm", "The benchmark's name (the only one)."}},
+                           {{"out", "FILE.csv", "Output CSV: time_s,slider_x_m every 0.01 s (required)", ""},
+                            {"study", "STUDY.json", "The benchmark's study", "the bundled iftomm-spatial-slider-crank.json"}},
+                           run});
 
 }  // namespace
 }  // namespace jw::cli

@@ -11,9 +11,9 @@
 
 namespace {
 
-int run(const std::vector<std::string>& argv) {
-  jw::cli::Args args(argv, {}, {"quiet"});
+int run(const jw::cli::Args& args) {
   if (args.positional().size() != 1) throw jw::cli::UsageError("expected one PATH");
+  jw::cli::checkOutputFile(args.positional()[0]);
   const QString path = QString::fromStdString(args.positional()[0]);
   const bool quiet = args.has("quiet");
   const auto d = jw::db::createDemoProject(path, [quiet](const QString& line) {
@@ -31,6 +31,8 @@ const jw::cli::CliRegistration reg(
     {"demo-project", "demo-project PATH [--quiet]",
      "Write the default project to PATH: reference study, schemes 0-3 simulated, synthetic demo experiments "
      "(schemes 1-3) and their comparisons.",
+     {{"PATH", "The project file to write."}},
+     {{"quiet", "", "No progress lines", ""}},
      run});
 
 }  // namespace

@@ -15,10 +15,10 @@
 namespace jw::cli {
 namespace {
 
-int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"study"}, {});
+int run(const Args& a) {
   if (!a.positional().empty()) throw UsageError("run-default takes no positional argument");
   const std::string path = a.value("study").value_or(findBundledStudy("rssp-reference.json"));
+  checkInputFile(path, "study file");
   const nlohmann::json doc = study::parseStudyJson([&] {
     std::ifstream in(path);
     if (!in) throw std::runtime_error(path + ": cannot open");
@@ -49,7 +49,10 @@ int run(const std::vector<std::string>& argv) {
 }
 
 const CliRegistration reg({"run-default", "run-default [--study STUDY.json]",
-                           "Simulate every scheme of the default study and print the acceleration statistics.", run});
+                           "Simulate every scheme of the default study and print the acceleration statistics.",
+                           {},
+                           {{"study", "STUDY.json", "The study", "the bundled rssp-reference.json"}},
+                           run});
 
 }  // namespace
 }  // namespace jw::cli

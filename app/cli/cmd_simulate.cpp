@@ -37,39 +37,51 @@ void writeRunCsv(const sim::RunResult& r, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot move the output into place");
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"scheme", "cycles", "settling", "out", "rtol", "contact-radius-factor"}, {"quiet"});
+int run(const Args& a) {
   if (a.positional().size() != 1) throw UsageError("expected one STUDY.json");
-  std::optional<int> scheme;
-  if (a.value("scheme")) scheme = a.intValue("scheme", 0);
+  // Every argument is checked before the run: the numbers, the study file and the output file.
+  const std::optional<int> scheme = a.optionalInt("scheme", 0);
+  const std::optional<int> cycles = a.optionalInt("cycles", 1);
+  const std::optional<int> settling = a.optionalInt("settling", 0);
+  const std::optional<double> rtol =
+      a.value("rtol") ? std::optional<double>(a.doubleValue("rtol", 1e-6, 0.0, 0.1, true)) : std::nullopt;
+  const double radiusFactor = a.doubleValue("contact-radius-factor", 1.0, 0.0, 1.0, true);
+  const std::string out = a.require("out");
+  checkInputFile(a.positional()[0], "study file");
+  checkOutputFile(out);
   study::Study st = study::loadStudyFile(a.positional()[0], scheme);
-  if (a.value("rtol")) st.run.integrator.relative_tolerance = a.doubleValue("rtol", 1e-6);
+  if (rtol) st.run.integrator.relative_tolerance = *rtol;
   sim::RunOptions opt;
-  if (a.value("cycles")) opt.cycles = a.intValue("cycles", 1);
-  if (a.value("settling")) opt.settling_cycles = a.intValue("settling", 3);
-  opt.contact_radius_factor = a.doubleValue("contact-radius-factor", 1.0);
-  const bool quiet = a.has("quiet");
-  int lastPct = -1;
+  opt.cycles = cycles;
+  opt.settling_cycles = settling;
+  opt.contact_radius_factor = radiusFactor;
+  const std::string title = st.name + (st.scheme >= 0 ? " / " + st.scheme_name : "");
+  Progress progress("simulate " + title, a.has("quiet"));
   opt.progress = [&](double f) {
-    const int pct = static_cast<int>(f * 100);
-    if (!quiet && pct != lastPct) {
-      lastPct = pct;
-      std::cerr << "\r" << st.name << (st.scheme >= 0 ? " / " + st.scheme_name : "") << ": " << pct << " %" << std::flush;
-    }
+    progress.update(f);
     return true;
   };
   const sim::RunResult r = sim::runStudy(st, opt);
-  if (!quiet) std::cerr << "\r";
-  writeRunCsv(r, a.require("out"));
-  std::cout << st.name << (st.scheme >= 0 ? " / " + st.scheme_name : "") << ": " << r.time_s.size() << " samples\n"
-            << r.log << "\n";
+  progress.done();
+  writeRunCsv(r, out);
+  std::cout << title << ": " << r.time_s.size() << " samples\n" << r.log << "\n";
   for (const auto& ff : r.free_flights)
     std::cout << "free flight " << ff.start_s << " .. " << ff.end_s << " s, impact at " << ff.impact_velocity_mps << " m/s\n";
   return 0;
 }
 
-const CliRegistration reg({"simulate", "simulate STUDY.json [--scheme N] [--cycles K] [--settling S] --out FILE.csv",
-                           "Run the driven mechanism; write the last K cycles after the settling cycles as CSV.", run});
+const CliRegistration reg({"simulate",
+                           "simulate STUDY.json [--scheme N] [--cycles K] [--settling S] [--rtol R] --out FILE.csv [--quiet]",
+                           "Run the driven mechanism; write the last K cycles after the settling cycles as CSV.",
+                           {{"STUDY.json", "The study file (resources/studies/rssp-reference.json)."}},
+                           {{"scheme", "N", "Scheme of the study to apply (0 ideal, 1, 2, 3 ...)", "none: the study as written"},
+                            {"cycles", "K", "Crank cycles recorded after settling", "study's solver.cycles, 1 if unset"},
+                            {"settling", "S", "Crank cycles run first and not recorded", "study's solver.settling_cycles, 3 if unset"},
+                            {"rtol", "R", "Relative tolerance of the integrator, > 0", "study's integrator.relative_tolerance"},
+                            {"contact-radius-factor", "F", "Contact point on the ball at F times its radius, in (0, 1]", "1"},
+                            {"out", "FILE.csv", "Output CSV, one row per sample (required)", ""},
+                            {"quiet", "", "No progress on stderr", ""}},
+                           run});
 
 }  // namespace
 }  // namespace jw::cli

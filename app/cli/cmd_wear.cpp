@@ -48,39 +48,41 @@ std::array<double, 4> quadrantsFromMeasurement(const io::WearMeasurement& m) {
   return q;
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args a(argv, {"scheme", "hours", "cycles", "out", "tolerance", "mesh-nodes", "sample-rate", "k-scale", "calibrate"},
-         {"quiet", "cycle-by-cycle"});
+int run(const Args& a) {
   if (a.positional().size() != 1) throw UsageError("expected one STUDY.json");
-  std::optional<int> scheme;
-  if (a.value("scheme")) scheme = a.intValue("scheme", 0);
-  const study::Study st = study::loadStudyFile(a.positional()[0], scheme);
-  const std::string dir = a.require("out");
-  std::filesystem::create_directories(dir);
-
+  // Every argument is checked before the prediction: numbers, input files, the output folder.
+  const std::optional<int> scheme = a.optionalInt("scheme", 0);
   wear::WearOptions opt;
-  opt.hours = a.doubleValue("hours", 7.5);
-  if (!(opt.hours > 0.0)) throw UsageError("--hours must be positive");
-  if (a.value("cycles")) opt.cycles = a.intValue("cycles", 1);
-  if (a.value("tolerance")) opt.jump_tolerance = a.doubleValue("tolerance", 0.01);
-  if (a.value("mesh-nodes")) opt.mesh_nodes = a.intValue("mesh-nodes", 0);
-  opt.sample_rate_hz = a.doubleValue("sample-rate", opt.sample_rate_hz);
-  opt.wear_coefficient_scale = a.doubleValue("k-scale", 1.0);
+  opt.hours = a.positiveDouble("hours", opt.hours);
+  if (a.value("cycles")) opt.cycles = a.intValue("cycles", 1, 1);
+  if (a.value("tolerance")) opt.jump_tolerance = a.doubleValue("tolerance", 0.01, 0.0, 1.0, true);
+  if (a.value("mesh-nodes")) opt.mesh_nodes = a.intValue("mesh-nodes", 0, 1);
+  opt.sample_rate_hz = a.positiveDouble("sample-rate", opt.sample_rate_hz);
+  opt.wear_coefficient_scale = a.positiveDouble("k-scale", 1.0);
   opt.cycle_by_cycle = a.has("cycle-by-cycle");
+  const std::string dir = a.require("out");
+  checkInputFile(a.positional()[0], "study file");
+  if (a.value("calibrate")) checkInputFile(*a.value("calibrate"), "measured wear file");
+  checkOutputDir(dir);
+  const study::Study st = study::loadStudyFile(a.positional()[0], scheme);
+  // The measurement is read (and its format checked) before the long prediction too.
+  std::optional<io::WearMeasurement> measurement;
+  std::array<double, 4> measured{};
+  if (a.value("calibrate")) {
+    measurement = io::readWearMeasurement(*a.value("calibrate"));
+    measured = quadrantsFromMeasurement(*measurement);
+  }
+
   const bool quiet = a.has("quiet");
   const std::string title = st.name + (st.scheme >= 0 ? " / " + st.scheme_name : "");
-  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("wear " + title, quiet);
   opt.progress = [&](double f, const std::string& status) {
-    if (!quiet) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "\r" << title << ": " << std::fixed << std::setprecision(1) << 100.0 * f << " %, " << status << ", "
-                << el << " s   " << std::defaultfloat << std::flush;
-    }
+    progress.update(f, status);
     return true;
   };
-  if (!quiet) std::cerr << title << ": settling and first wear cycle..." << std::flush;
+  if (!quiet) std::cerr << title << ": settling and first wear cycle..." << (Progress::stderrIsTerminal() ? "" : "\n") << std::flush;
   const wear::WearResult r = wear::predictWear(st, opt);
-  if (!quiet) std::cerr << "\n";
+  progress.done();
 
   nlohmann::json summary;
   summary["study"] = st.name;
@@ -111,8 +113,7 @@ int run(const std::vector<std::string>& argv) {
   summary["history"] = hist;
 
   if (a.value("calibrate")) {
-    const io::WearMeasurement m = io::readWearMeasurement(*a.value("calibrate"));
-    const std::array<double, 4> measured = quadrantsFromMeasurement(m);
+    const io::WearMeasurement& m = *measurement;
     const double k0 = r.wear_coefficient_m2_per_N;
     for (int q = 0; q < 4; ++q)
       if (measured[q] > 0.0 && !(r.quadrant_max_depth_m[q] > 0.0))
@@ -167,12 +168,25 @@ int run(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const CliRegistration reg({"wear",
-                           "wear STUDY.json [--scheme N] [--hours H | --cycles K] --out DIR [--tolerance T] [--mesh-nodes M] "
-                           "[--sample-rate HZ] [--k-scale S] [--cycle-by-cycle] [--calibrate MEASURED.csv] [--quiet]",
-                           "Predict the shell's Archard wear over H hours (cycle jump, worn shell fed back); write summary.json, "
-                           "shell_map.csv, history.csv.",
-                           run});
+const CliRegistration reg(
+    {"wear",
+     "wear STUDY.json [--scheme N] [--hours H | --cycles K] --out DIR [--tolerance T] [--mesh-nodes M] "
+     "[--sample-rate HZ] [--k-scale S] [--cycle-by-cycle] [--calibrate MEASURED.csv] [--quiet]",
+     "Predict the shell's Archard wear over H hours (cycle jump, worn shell fed back); write summary.json, "
+     "shell_map.csv, history.csv.",
+     {{"STUDY.json", "The study file (resources/studies/rssp-reference.json)."}},
+     {{"scheme", "N", "Scheme of the study to apply", "none: the study as written"},
+      {"hours", "H", "Predicted running time at the driver's speed, h", defaultText(wear::WearOptions{}.hours)},
+      {"cycles", "K", "Predicted crank cycles (replaces --hours)", ""},
+      {"out", "DIR", "Output folder for summary.json, shell_map.csv, history.csv (created if missing; required)", ""},
+      {"tolerance", "T", "Relative error allowed per cycle jump, in (0, 1]", "study's joints.C.wear.jump_tolerance"},
+      {"mesh-nodes", "M", "Nodes of the shell mesh", "study's joints.C.wear.mesh_nodes"},
+      {"sample-rate", "HZ", "Contact sampling rate of the wear integral, Hz", defaultText(wear::WearOptions{}.sample_rate_hz)},
+      {"k-scale", "S", "Factor on the study's wear coefficient, > 0", "1"},
+      {"cycle-by-cycle", "", "Update the shell after every cycle, no jump (the reference; slow)", ""},
+      {"calibrate", "MEASURED.csv", "Fit the wear coefficient to measured maximum depths by quadrant", ""},
+      {"quiet", "", "No progress on stderr", ""}},
+     run});
 
 }  // namespace
 }  // namespace jw::cli

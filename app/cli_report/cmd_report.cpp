@@ -16,16 +16,10 @@
 
 namespace {
 
-int run(const std::vector<std::string>& argv) {
-  jw::cli::Args args(argv, {"comparison", "pdf", "html", "csv", "page", "title"}, {"no-wear-images", "store", "quiet"});
+int run(const jw::cli::Args& args) {
   if (args.positional().size() != 1) throw jw::cli::UsageError("expected one PROJECT.jwdb");
-  const std::string idText = args.require("comparison");
-  qint64 comparisonId = 0;
-  try {
-    comparisonId = std::stoll(idText);
-  } catch (const std::exception&) {
-    throw jw::cli::UsageError("--comparison needs a number, not '" + idText + "'");
-  }
+  args.require("comparison");
+  const qint64 comparisonId = args.idValue("comparison");
   jw::report::ReportOptions opt;
   opt.pdfPath = QString::fromStdString(args.value("pdf").value_or(""));
   opt.htmlPath = QString::fromStdString(args.value("html").value_or(""));
@@ -46,6 +40,12 @@ int run(const std::vector<std::string>& argv) {
 
   const QString path = QString::fromStdString(args.positional()[0]);
   if (!QFileInfo::exists(path)) throw std::runtime_error("no project file " + args.positional()[0]);
+  // The destinations are checked before the report is built.
+  jw::cli::checkInputFile(args.positional()[0], "project file");
+  if (opt.storeInProject) jw::cli::checkOutputFile(args.positional()[0]);
+  if (!opt.pdfPath.isEmpty()) jw::cli::checkOutputFile(opt.pdfPath.toStdString());
+  if (!opt.htmlPath.isEmpty()) jw::cli::checkOutputFile(opt.htmlPath.toStdString());
+  if (!opt.csvDir.isEmpty()) jw::cli::checkOutputDir(opt.csvDir.toStdString());
 
   // Qt Charts needs a QApplication; with no display, Qt's offscreen platform.
   const char* display = std::getenv("DISPLAY");
@@ -58,14 +58,13 @@ int run(const std::vector<std::string>& argv) {
   if (!QCoreApplication::instance()) app = std::make_unique<QApplication>(qargc, qargv);
 
   auto project = jw::db::Project::open(path);
-  if (!quiet)
-    opt.progress = [](double f, const QString& status) {
-      std::cerr << "\rreport: " << static_cast<int>(100 * f) << " %, " << status.toStdString() << "          "
-                << std::flush;
-      return true;
-    };
+  jw::cli::Progress progress("report", quiet);
+  opt.progress = [&progress](double f, const QString& status) {
+    progress.update(f, status.toStdString());
+    return true;
+  };
   const jw::report::ReportOutcome r = jw::report::exportReport(*project, comparisonId, opt);
-  if (!quiet) std::cerr << "\n";
+  progress.done();
   for (const QString& n : r.notes) std::cerr << "note: " << n.toStdString() << "\n";
   if (!r.ok) throw std::runtime_error(r.error.toStdString());
   for (const QString& w : r.written) std::cout << "wrote " << w.toStdString() << "\n";
@@ -80,6 +79,16 @@ const jw::cli::CliRegistration reg(
      "[--title TEXT] [--no-wear-images] [--store] [--quiet]",
      "Export a stored comparison as a PDF / self-contained HTML report and CSV tables (wear map images need a "
      "display: run under xvfb-run).",
+     {{"PROJECT.jwdb", "The project file."}},
+     {{"comparison", "ID", "The stored comparison to report (required)", ""},
+      {"pdf", "OUT.pdf", "Write the PDF report", ""},
+      {"html", "OUT.html", "Write the self-contained HTML report", ""},
+      {"csv", "DIR", "Write the report's tables as CSV files into DIR (created if missing)", ""},
+      {"page", "SIZE", "Page size of the PDF: a4 or letter", "a4"},
+      {"title", "TEXT", "Title of the report", "JointWear report: <comparison name>"},
+      {"no-wear-images", "", "Leave the wear map images out", ""},
+      {"store", "", "Also store the report in the project", ""},
+      {"quiet", "", "No progress on stderr", ""}},
      run});
 
 }  // namespace
