@@ -107,6 +107,6 @@ PreparedSweep prepareSweep(const SweepCommandOptions& o);
 int finishSweep(PreparedSweep& ps, Coordinator& c, const SweepCommandOptions& o);  // CSV, exit code
 
 int runLocal(const SweepCommandOptions& o);
-int runMpi(const SweepCommandOptions& o);  // sweep_mpi.cpp
+int runMpi(const SweepCommandOptions& o);  // sweep_mpi.cpp, built only with JW_HAVE_MPI
 
 }  // namespace jw::cli::sweeprun
