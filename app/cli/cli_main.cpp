@@ -40,7 +40,12 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (first == "--version") {
-    std::cout << "jointwear-cli " << jw::kVersion << "\n";
+    std::cout << "jointwear-cli " << jw::kVersion << "\n"
+#ifdef JW_HAVE_MPI
+              << "built with MPI (sweep --mpi)\n";
+#else
+              << "built without MPI (no sweep --mpi)\n";
+#endif
     return kExitOk;
   }
   auto it = registry().find(first);

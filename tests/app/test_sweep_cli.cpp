@@ -78,6 +78,9 @@ int scalar(jw::db::Project& p, const QString& sql) {
 
 QString mpirun() { return QStandardPaths::findExecutable("mpirun"); }
 
+// A jointwear-cli configured with JW_WITH_MPI=OFF (or without an MPI) has no sweep --mpi.
+bool cliHasMpi() { return !run(kCli, {"--version"}).out.contains("without MPI"); }
+
 // Every run done, each with exactly one simulation, no stray simulation.
 void checkComplete(const QString& project, int n) {
   auto p = jw::db::Project::open(project);
@@ -200,6 +203,7 @@ void TestSweepCli::ctrlCStopsCleanly() {
 
 void TestSweepCli::mpiTwoRanks() {
   if (mpirun().isEmpty()) QSKIP("mpirun not installed (openmpi-bin)");
+  if (!cliHasMpi()) QSKIP("jointwear-cli built without MPI");
   QTemporaryDir dir;
   const QString sweep = writeSweep(dir, 6, false), project = dir.filePath("p.jwdb");
   const Ran r = run(mpirun(), {"--oversubscribe", "-n", "2", kCli, "sweep", sweep, "--project", project, "--mpi"});
@@ -214,6 +218,7 @@ void TestSweepCli::mpiTwoRanks() {
 
 void TestSweepCli::mpiKilledWorkerLosesNothingDuplicatesNothing() {
   if (mpirun().isEmpty()) QSKIP("mpirun not installed (openmpi-bin)");
+  if (!cliHasMpi()) QSKIP("jointwear-cli built without MPI");
   QTemporaryDir dir;
   const int n = 12;
   const QString sweep = writeSweep(dir, n, false), project = dir.filePath("p.jwdb");
