@@ -68,10 +68,9 @@ Args::Args(const CliCommand& command, const std::vector<std::string>& argv)
   QStringList list{QString::fromStdString("jointwear-cli " + command.name)};
   for (const auto& a : argv) list << QString::fromStdString(a);
   const bool ok = p.parse(list);
-  // --help wins over any other problem of the command line.
+  // --help wins over any other problem of the command line but an unknown option.
   help_ = std::find(argv.begin(), argv.end(), "--help") != argv.end() ||
           std::find(argv.begin(), argv.end(), "-h") != argv.end();
-  if (help_) return;
   if (!ok) {
     const QStringList unknown = p.unknownOptionNames();
     if (!unknown.isEmpty()) {
@@ -79,8 +78,10 @@ Args::Args(const CliCommand& command, const std::vector<std::string>& argv)
       for (const QString& n : unknown) names += (names.empty() ? "" : ", ") + dashed(n.toStdString());
       throw UsageError("unknown option " + names + " (see jointwear-cli " + command.name + " --help)");
     }
+    if (help_) return;
     throw UsageError(p.errorText().toStdString());
   }
+  if (help_) return;
   for (const QString& s : p.positionalArguments()) positional_.push_back(s.toStdString());
 }
 
