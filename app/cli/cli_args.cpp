@@ -299,8 +299,11 @@ void Progress::update(double fraction, const std::string& status) {
     lastLen_ = len;
     std::cerr << "\r" << line << std::flush;
   } else {
+    // Nothing in the first second (a quick run stays silent), then a line per 10 % (at most one a
+    // second) or every 5 s.
     const int decile = pct / 10;
-    if (printed_ && decile == lastDecile_ && now - last_ < std::chrono::seconds(5)) return;
+    const auto since = now - (printed_ ? last_ : start_);
+    if (since < std::chrono::seconds(1) || (decile == lastDecile_ && since < std::chrono::seconds(5))) return;
     lastDecile_ = decile;
     s << label_ << ": " << pct << " % done";
     if (fraction > 0.0 && fraction < 1.0) s << ", " << static_cast<long>(std::lround(el * (1.0 - fraction) / fraction)) << " s left";

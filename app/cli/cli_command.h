@@ -124,8 +124,8 @@ void checkOutputDir(const std::string& path);
 
 // --- progress on stderr ---
 // On a terminal: one line rewritten in place (\r), at most 10 times a second. Otherwise
-// (a log file, a pipe) plain lines, at most one every 5 s or per 10 % done, with percent
-// done and time left: "simulate: 40 % done, 12 s left".
+// (a log file, a pipe) plain lines, none in the first second, then one per 10 % done (at most
+// one a second) or every 5 s, with percent done and time left: "simulate: 40 % done, 12 s left".
 class Progress {
  public:
   Progress(std::string label, bool quiet);

@@ -237,11 +237,15 @@ class TestCliArgs : public QObject {
 
   void progressOffATerminalHasNoCarriageReturn() {
     QTemporaryDir dir;
-    // Scheme 0 (ideal joints), one cycle without settling: quick.
-    const Ran r = run({"simulate", kStudy, "--scheme", "0", "--cycles", "1", "--settling", "0", "--out", dir.filePath("s.csv")});
+    // Scheme 2, enough cycles for a few seconds (progress lines start after the first second).
+    const Ran r = run({"simulate", kStudy, "--scheme", "2", "--cycles", "30", "--settling", "0", "--out", dir.filePath("s.csv")});
     QVERIFY2(r.code == 0, qPrintable(show(r)));
     QVERIFY2(!r.err.contains('\r') && !r.out.contains('\r'), qPrintable(show(r)));
-    QVERIFY2(r.err.contains("% done"), qPrintable(show(r)));
+    if (r.seconds > 2.0) {
+      static const QRegularExpression line(QStringLiteral("^simulate .*: \\d+ % done, \\d+ s left$"),
+                                           QRegularExpression::MultilineOption);
+      QVERIFY2(r.err.contains(line), qPrintable(show(r)));
+    }
     QVERIFY(QFile::exists(dir.filePath("s.csv")));
   }
 
