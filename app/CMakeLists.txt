@@ -3,7 +3,6 @@ file(GLOB JW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 list(REMOVE_ITEM JW_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_mpi.cpp)
 add_executable(jointwear-cli ${JW_CLI_SOURCES})
 target_link_libraries(jointwear-cli PRIVATE jw_db jw_core nlohmann_json::nlohmann_json Qt6::Core)
-target_compile_definitions(jointwear-cli PRIVATE JW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # sweep --mpi (app/cli/sweep_mpi.cpp); MPI_Init is called only with --mpi. Optional:
 # without MPI (JW_WITH_MPI=OFF or no MPI found) `sweep --mpi` exits 1 saying so.
 option(JW_WITH_MPI "Build jointwear-cli sweep --mpi (needs an MPI, e.g. libopenmpi-dev)" ON)

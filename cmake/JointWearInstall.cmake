@@ -14,6 +14,7 @@ add_custom_target(jw_share_tree ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/resources/sweeps
           ${CMAKE_BINARY_DIR}/${JW_SHARE_SUBDIR}/sweeps
   COMMENT "Copying the bundled studies and sweeps into the build tree's ${JW_SHARE_SUBDIR}")
+add_dependencies(jointwear-cli jw_share_tree)
 
 install(TARGETS jointwear-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET jointwear)

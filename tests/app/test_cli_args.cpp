@@ -7,6 +7,8 @@
 #include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -247,6 +249,31 @@ class TestCliArgs : public QObject {
       QVERIFY2(r.err.contains(line), qPrintable(show(r)));
     }
     QVERIFY(QFile::exists(dir.filePath("s.csv")));
+  }
+
+  void cleanProjectListsThenRemovesATriggerAfterABackup() {
+    QTemporaryDir dir;
+    const QString project = dir.filePath("shared.jwdb");
+    const Ran imp = run({"import", project, writeRigCsv(dir.filePath("trial1.csv"))});
+    QVERIFY2(imp.code == 0, qPrintable(show(imp)));
+    {
+      QSqlDatabase d = QSqlDatabase::addDatabase("QSQLITE", "hostile");
+      d.setDatabaseName(project);
+      QVERIFY(d.open());
+      QVERIFY(QSqlQuery(d).exec("CREATE TRIGGER wipe AFTER INSERT ON trials BEGIN DELETE FROM experiments; END"));
+      d.close();
+    }
+    QSqlDatabase::removeDatabase("hostile");
+    const Ran refused = run({"list", project, "--experiments"});
+    QVERIFY2(refused.code == 1 && refused.err.contains("wipe"), qPrintable(show(refused)));
+    const Ran listed = run({"clean-project", project});
+    QVERIFY2(listed.code == 1 && listed.out.contains("trigger 'wipe'"), qPrintable(show(listed)));
+    QVERIFY(!QFile::exists(project + ".before-cleanup.bak"));  // without --yes nothing is written
+    const Ran cleaned = run({"clean-project", project, "--yes"});
+    QVERIFY2(cleaned.code == 0, qPrintable(show(cleaned)));
+    QVERIFY(QFile::exists(project + ".before-cleanup.bak"));
+    const Ran after = run({"list", project, "--experiments"});
+    QVERIFY2(after.code == 0 && after.out.count('\n') == 1, qPrintable(show(after)));
   }
 
   void mpiRefusedWithoutMpi() {
