@@ -22,6 +22,7 @@ namespace {
 
 struct SchemaObject {
   QString type, name, table, sql;
+  std::set<QString> columns;  // tables only
 };
 using Schema = std::map<QString, SchemaObject>;  // by name (SQLite names are unique across types)
 
@@ -31,6 +32,14 @@ QString normalised(const QString& sql) { return sql.simplified(); }
 
 QString quoted(const QString& identifier) {
   return QLatin1Char('"') + QString(identifier).replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
+}
+
+std::set<QString> columnsOf(const QSqlDatabase& d, const QString& table) {
+  std::set<QString> out;
+  QSqlQuery q(d);
+  if (!q.exec(QStringLiteral("PRAGMA table_info(%1)").arg(quoted(table)))) return out;
+  while (q.next()) out.insert(q.value(1).toString());
+  return out;
 }
 
 Schema readSchema(const QSqlDatabase& d) {
@@ -45,7 +54,9 @@ Schema readSchema(const QSqlDatabase& d) {
     throw DbError(("cannot read the schema of the project: " + q.lastError().text()).toStdString());
   while (q.next())
     out[q.value(1).toString()] = {q.value(0).toString(), q.value(1).toString(), q.value(2).toString(),
-                                  q.value(3).toString()};
+                                  q.value(3).toString(), {}};
+  for (auto& [name, obj] : out)
+    if (obj.type == QLatin1String("table")) obj.columns = columnsOf(d, name);
   return out;
 }
 
@@ -70,32 +81,6 @@ const Schema& expectedSchema(int version) {
   }
   QSqlDatabase::removeDatabase(connection);
   return cache.emplace(version, std::move(schema)).first->second;
-}
-
-std::vector<QString> columnsOf(const QSqlDatabase& d, const QString& table) {
-  std::vector<QString> out;
-  QSqlQuery q(d);
-  if (!q.exec(QStringLiteral("PRAGMA table_info(%1)").arg(quoted(table)))) return out;
-  while (q.next()) out.push_back(q.value(1).toString());
-  return out;
-}
-
-// The columns a CREATE TABLE statement makes, from a scratch in-memory database.
-std::set<QString> columnsOfCreate(const QString& createSql, const QString& table) {
-  static std::atomic<int> counter{0};
-  const QString connection = QStringLiteral("jw-columns-%1").arg(counter.fetch_add(1));
-  std::set<QString> out;
-  {
-    QSqlDatabase mem = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), connection);
-    mem.setDatabaseName(QStringLiteral(":memory:"));
-    // Its REFERENCES clauses name tables the scratch database lacks: with
-    // foreign keys off (SQLite's default) that is no error.
-    if (mem.open() && QSqlQuery(mem).exec(createSql))
-      for (const QString& c : columnsOf(mem, table)) out.insert(c);
-    mem.close();
-  }
-  QSqlDatabase::removeDatabase(connection);
-  return out;
 }
 
 }  // namespace
@@ -146,8 +131,7 @@ void removeUnknownSchemaObjects(const QSqlDatabase& d, int version) {
   // refused by the check that follows.
   for (const auto& dev : deviations) {
     if (dev.kind != SchemaDeviation::Kind::Altered || dev.type != QLatin1String("table")) continue;
-    const std::set<QString> known = columnsOfCreate(expected.at(dev.name).sql, dev.name);
-    if (known.empty()) continue;
+    const std::set<QString>& known = expected.at(dev.name).columns;
     for (const QString& c : columnsOf(d, dev.name))
       if (!known.count(c))
         detail::exec(d, QStringLiteral("ALTER TABLE %1 DROP COLUMN %2").arg(quoted(dev.name), quoted(c)));
