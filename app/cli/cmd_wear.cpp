@@ -4,7 +4,10 @@
 // node, socket frame, unworn surface) and DIR/history.csv (max depth, worn volume
 // and clearance growth against cycle count). With --calibrate MEASURED.csv
 // (maximum depths by region, docs/measured-data.md, "Wear measurements") it also fits the
-// wear coefficient to the measured quadrant depths.
+// wear coefficient to the measured quadrant depths, or to the whole shell's
+// maximum depth when the file gives one region from 0 to 360 degrees (the
+// default study's k was found that way, from the paper's simulated maxima).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,11 +39,20 @@ void writeAtomically(const std::string& path, const std::function<void(std::ostr
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot move the output into place");
 }
 
+// One region 0-360 deg: the whole shell's maximum depth.
+bool isWholeShell(const io::WearMeasurement& m) {
+  return m.regions.size() == 1 && std::abs(m.regions[0].from_deg) < 1e-6 && std::abs(m.regions[0].to_deg - 360.0) < 1e-6;
+}
+
 std::array<double, 4> quadrantsFromMeasurement(const io::WearMeasurement& m) {
   std::array<double, 4> q;
   q.fill(std::numeric_limits<double>::quiet_NaN());
   if (m.kind != io::WearMeasurement::Kind::Regions)
     throw std::runtime_error(m.file + ": calibration needs maximum depths by region (quadrants)");
+  if (isWholeShell(m)) {  // slot 0 carries the target; predictions are mapped the same way
+    q[0] = m.regions[0].max_depth_m;
+    return q;
+  }
   for (const auto& r : m.regions) {
     for (int k = 0; k < 4; ++k)
       if (std::abs(r.from_deg - 90.0 * k) < 1e-6 && std::abs(r.to_deg - 90.0 * (k + 1)) < 1e-6) q[k] = r.max_depth_m;
@@ -114,8 +126,9 @@ int run(const Args& a) {
 
   if (a.value("calibrate")) {
     const io::WearMeasurement& m = *measurement;
+    const bool wholeShell = isWholeShell(m);
     const double k0 = r.wear_coefficient_m2_per_N;
-    for (int q = 0; q < 4; ++q)
+    for (int q = 0; q < 4 && !wholeShell; ++q)
       if (measured[q] > 0.0 && !(r.quadrant_max_depth_m[q] > 0.0))
         std::cerr << "warning: quadrant " << 90 * q << "-" << 90 * (q + 1)
                   << " deg is measured but predicted unworn at any k: the fit cannot match it (check the quadrant "
@@ -128,14 +141,24 @@ int run(const Args& a) {
     if (!quiet) std::cerr << "calibrating the wear coefficient to " << m.file << "..." << std::flush;
     const wear::CalibrationResult cal = wear::calibrateWearCoefficient(
         measured,
-        [&](double k) {
+        [&](double k) -> std::array<double, 4> {
           copt.wear_coefficient_m2_per_N = k;
           if (!quiet) std::cerr << "." << std::flush;
-          return wear::predictWear(st, copt).quadrant_max_depth_m;
+          try {
+            const auto d = wear::predictWear(st, copt).quadrant_max_depth_m;
+            if (!wholeShell) return d;
+            return {*std::max_element(d.begin(), d.end()), 0.0, 0.0, 0.0};
+          } catch (const std::exception& e) {
+            // So much wear that the worn shell breaks the dynamics: a misfit, not the end of the search.
+            if (!quiet) std::cerr << "\n  k = " << k << " m^2/N failed (" << e.what() << "), taken as a misfit\n";
+            const double inf = std::numeric_limits<double>::infinity();
+            return {inf, inf, inf, inf};
+          }
         },
-        k0, k0 / 1000.0, k0 * 1000.0, 1e-2);  // 1 % in k: the prediction itself is good to its jump tolerance
+        k0, k0 / 100.0, k0 * 100.0, 1e-2);  // 1 % in k: the prediction itself is good to its jump tolerance
     if (!quiet) std::cerr << "\n";
     summary["calibration"] = {{"measured_file", m.file},
+                              {"target", wholeShell ? "whole-shell maximum depth" : "maximum depth per quadrant"},
                               {"measured_quadrant_max_depth_m", measured},
                               {"fitted_wear_coefficient_m2_per_N", cal.k_m2_per_N},
                               {"predicted_quadrant_max_depth_m", cal.predicted_m},
