@@ -146,4 +146,24 @@ std::vector<qint64> simulateAllSchemes(Project& project, qint64 study_id, const 
   return ids;
 }
 
+std::vector<DefaultRun> defaultProjectRuns(Project& project, qint64 study_id) {
+  std::vector<DefaultRun> runs;
+  for (const auto& s : listSchemes(project, study_id)) {
+    DefaultRun r{s.key, {}};
+    if (s.key == QLatin1String("2") || s.key == QLatin1String("3")) r.overrides.wear_hours = kDefaultWearHours;
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+std::vector<qint64> simulateDefaultRuns(Project& project, qint64 study_id) {
+  std::vector<qint64> ids;
+  for (const auto& r : defaultProjectRuns(project, study_id)) {
+    const qint64 id = queueScheme(project, study_id, r.schemeKey, r.overrides);
+    executeSimulation(project, id);
+    ids.push_back(id);
+  }
+  return ids;
+}
+
 }  // namespace jw::db

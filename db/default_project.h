@@ -63,4 +63,16 @@ ExecuteOutcome executeSimulation(Project& project, qint64 simulation_id, const E
 // Queues and runs every scheme of the study in key order; returns the simulation ids.
 std::vector<qint64> simulateAllSchemes(Project& project, qint64 study_id, const RunOverrides& overrides = {});
 
+// The runs a new project starts with: every scheme once, schemes "2" and "3"
+// (uncoated and coated: the paper's pair) with a 7.5 h wear prediction on top of
+// their dynamics, so that the wear maps show on first open (about 4 s each).
+inline constexpr double kDefaultWearHours = 7.5;
+struct DefaultRun {
+  QString schemeKey;
+  RunOverrides overrides;
+};
+std::vector<DefaultRun> defaultProjectRuns(Project& project, qint64 study_id);
+// Queues and runs defaultProjectRuns in order; returns the simulation ids.
+std::vector<qint64> simulateDefaultRuns(Project& project, qint64 study_id);
+
 }  // namespace jw::db

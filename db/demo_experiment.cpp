@@ -79,6 +79,28 @@ std::string labelled(const std::string& csv, const QString& notes) {
   return out;
 }
 
+// The paper's measured wear (docs/model.md, "The paper's figures"), as a wear
+// measurement that says where it comes from: uncoated (Scheme 2) 7.3e-3 mm in
+// 0-90 and 6.8e-3 mm in 90-180 degrees (7.4e-3 mm at most), coated (Scheme 3)
+// 5.0e-3 mm at most, quadrant not given. Empty for other schemes.
+std::string paperMeasuredWear(int scheme) {
+  const std::string head =
+      "# scheme: " + std::to_string(scheme) +
+      "\n# data_source: taken from the paper (published maximum depths measured on its rig after 7.5 h), not "
+      "measured by this synthetic rig\n# instrument: 3D profilometer (the paper's)\n";
+  if (scheme == 2)
+    return head + "# paper_max_depth_mm: 0.0074\nregion_deg_from,region_deg_to,max_depth[mm]\n0,90,0.0073\n90,180,0.0068\n";
+  if (scheme == 3) return head + "region_deg_from,region_deg_to,max_depth[mm]\n0,360,0.0050\n";
+  return {};
+}
+
+void writeFile(const QString& path, const std::string& text) {
+  QFile out(path);
+  if (!out.open(QIODevice::WriteOnly) || out.write(text.data(), static_cast<qint64>(text.size())) !=
+                                              static_cast<qint64>(text.size()))
+    throw DbError(("cannot write the demo file " + path).toStdString());
+}
+
 }  // namespace
 
 std::vector<qint64> addDemoExperiments(Project& project, qint64 study_id, const DemoLog& log) {
@@ -93,12 +115,12 @@ std::vector<qint64> addDemoExperiments(Project& project, qint64 study_id, const 
     QStringList files;
     for (const auto& f : analysis::makeSyntheticRig(doc, o)) {
       const QString path = dir.filePath(QString::fromStdString(f.name));
-      QFile out(path);
-      const std::string text = labelled(f.csv, notes);
-      if (!out.open(QIODevice::WriteOnly) || out.write(text.data(), static_cast<qint64>(text.size())) !=
-                                                  static_cast<qint64>(text.size()))
-        throw DbError(("cannot write the demo trial " + path).toStdString());
+      writeFile(path, labelled(f.csv, notes));
       files << path;
+    }
+    if (const std::string wear = paperMeasuredWear(scheme); !wear.empty()) {
+      files << dir.filePath(QStringLiteral("paper-measured-wear-scheme%1.csv").arg(scheme));
+      writeFile(files.back(), wear);
     }
     ImportOptions io;
     io.experiment_name = demoExperimentName(scheme);
@@ -172,8 +194,8 @@ DemoProject createDemoProject(const QString& path, const DemoLog& log) {
   DemoProject d;
   d.study_id = createDefaultProject(path);
   auto project = Project::open(path);
-  if (log) log(QStringLiteral("Simulating schemes 0-3"));
-  d.simulation_ids = simulateAllSchemes(*project, d.study_id);
+  if (log) log(QStringLiteral("Simulating schemes 0-3, with a %1 h wear prediction for schemes 2 and 3").arg(kDefaultWearHours));
+  d.simulation_ids = simulateDefaultRuns(*project, d.study_id);
   d.experiment_ids = addDemoExperiments(*project, d.study_id, log);
   d.comparison_ids = addDemoComparisons(*project, d.experiment_ids, d.simulation_ids);
   return d;
