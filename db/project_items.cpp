@@ -15,6 +15,19 @@ QString toString(ItemKind k) {
     case ItemKind::Simulation: return QStringLiteral("simulation");
     case ItemKind::Comparison: return QStringLiteral("comparison");
     case ItemKind::Report: return QStringLiteral("report");
+    case ItemKind::Sweep: return QStringLiteral("sweep");
+  }
+  return {};
+}
+
+QString tableOf(ItemKind k) {
+  switch (k) {
+    case ItemKind::Study: return QStringLiteral("studies");
+    case ItemKind::Experiment: return QStringLiteral("experiments");
+    case ItemKind::Simulation: return QStringLiteral("simulations");
+    case ItemKind::Comparison: return QStringLiteral("comparisons");
+    case ItemKind::Report: return QStringLiteral("reports");
+    case ItemKind::Sweep: return QStringLiteral("sweeps");
   }
   return {};
 }
@@ -41,6 +54,9 @@ std::vector<ItemSummary> listItems(Project& project, ItemKind kind) {
       break;
     case ItemKind::Report:
       sql = QStringLiteral("SELECT id, name, format FROM reports ORDER BY id");
+      break;
+    case ItemKind::Sweep:
+      sql = QStringLiteral("SELECT id, name, run_count || ' runs, ' || design FROM sweeps ORDER BY id");
       break;
   }
   std::vector<ItemSummary> out;

@@ -12,15 +12,17 @@
 
 namespace jw::db {
 
-enum class ItemKind { Study, Experiment, Simulation, Comparison, Report };
+enum class ItemKind { Study, Experiment, Simulation, Comparison, Report, Sweep };
 QString toString(ItemKind k);  // "study", "experiment", ...
+QString tableOf(ItemKind k);   // "studies", "experiments", ... (the item's table)
 
 struct ItemSummary {
   qint64 id = 0;
   ItemKind kind = ItemKind::Study;
   QString name;
   QString detail;  // study: "4 schemes"; experiment: "scheme 2, rig RSSP-1, 3 trials";
-                   // simulation: "scheme 2, done"; comparison: "experiment 1, 2 simulations"
+                   // simulation: "scheme 2, done"; comparison: "experiment 1, 2 simulations";
+                   // sweep: "12 runs, full_factorial"
 };
 
 std::vector<ItemSummary> listItems(Project& project, ItemKind kind);  // by id

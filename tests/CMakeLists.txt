@@ -49,6 +49,15 @@ if(JW_BUILD_GUI)
   # It measures the GUI thread's longest stall during runs: alone, so that no
   # other test (at normal priority, unlike the niced run workers) starves it or Xvfb.
   set_tests_properties(ui_test_runs PROPERTIES RUN_SERIAL TRUE)
+  # The wear-map images are drawn in software for reports made headless: this one runs
+  # without X (offscreen, DISPLAY unset, no Xvfb), as `jointwear-cli report` over ssh would.
+  set_tests_properties(ui_test_wear_images PROPERTIES FIXTURES_REQUIRED ""
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  # Reports need no display (charts on Qt's offscreen platform, wear maps drawn in software):
+  # the report test runs without the Xvfb fixture and without DISPLAY, as a headless CLI would.
+  set_property(TEST ui_test_report PROPERTY FIXTURES_REQUIRED)
+  set_tests_properties(ui_test_report PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endif()
 jw_add_tests(app jw_db)
 

@@ -3,6 +3,7 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QFileInfo>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -30,8 +31,7 @@ AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(new QChart, p
   chart->setMargins(QMargins(8, 8, 12, 4));
   chart->layout()->setContentsMargins(0, 0, 0, 0);
   chart->setBackgroundRoundness(0);
-  chart->legend()->setAlignment(Qt::AlignBottom);
-  chart->legend()->setShowToolTips(true);
+  chart->legend()->hide();  // our own legend below (layoutLegend): Qt's cuts long names to "…"
   QFont titleFont = chart->titleFont();
   titleFont.setPointSizeF(titleFont.pointSizeF() + 1.0);
   titleFont.setBold(true);
@@ -47,6 +47,10 @@ AccelerationChart::AccelerationChart(QWidget* parent) : QChartView(new QChart, p
   axisAccel_->setTitleText(QStringLiteral("Slider acceleration a [m/s²]"));
   axisAccel_->setLabelFormat("%.1f");
   axisAccel_->setMinorTickCount(1);
+  axisAccel_->setRange(-1.0, 1.0);
+  axisAccel_->setTickInterval(0.5);  // (fitAxes sets it for what is drawn)
+  axisAccel_->setTickAnchor(0.0);
+  axisAccel_->setTickType(QValueAxis::TicksDynamic);  // ticks at round values inside the fitted range
   chart->addAxis(axisAngle_, Qt::AlignBottom);
   chart->addAxis(axisAccel_, Qt::AlignLeft);
 
@@ -81,6 +85,7 @@ void AccelerationChart::setValueAxisTitle(const QString& title) { axisAccel_->se
 
 QLineSeries* AccelerationChart::addCurve(const AccelerationCurve& curve) {
   QLineSeries* series = addCurveUnfitted(curve);
+  layoutLegend();
   fitAxes();
   return series;
 }
@@ -135,6 +140,7 @@ QLineSeries* AccelerationChart::addCurveUnfitted(const AccelerationCurve& curve)
   if (curve.dashed) pen.setStyle(Qt::DashLine);
   series->setPen(pen);
   series->replace(points);
+  addLegendEntry(series, lastBand_);
   return series;
 }
 
@@ -142,6 +148,7 @@ void AccelerationChart::appendPoints(QLineSeries* series, const QList<QPointF>& 
   if (!series) return;
   if (replace) series->replace(points);
   else series->append(points);
+  if (!series->isVisible()) return;  // a hidden curve does not set the value range
   // Refit only when a new point leaves the value range (fitting walks every series).
   for (const QPointF& p : points)
     if (std::isfinite(p.y()) && (p.y() < axisAccel_->min() || p.y() > axisAccel_->max())) {
@@ -152,6 +159,7 @@ void AccelerationChart::appendPoints(QLineSeries* series, const QList<QPointF>& 
 
 void AccelerationChart::setCurves(const std::vector<std::pair<QString, AccelerationCurve>>& curves) {
   auto drop = [this](const Keyed& k) {
+    removeLegendEntry(k.line);
     for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(k.line), static_cast<QAbstractSeries*>(k.band)}) {
       if (!s) continue;
       chart()->removeSeries(s);
@@ -172,12 +180,19 @@ void AccelerationChart::setCurves(const std::vector<std::pair<QString, Accelerat
     else drop(k);
   }
   keyed_ = std::move(kept);
+  // A hidden curve stays hidden while its key is given; a key no longer given is forgotten
+  // (checked again in the project tree, a curve comes back shown).
+  QSet<QString> given;
+  for (const auto& c : curves) given.insert(c.first);
+  hiddenKeys_.intersect(given);
   for (const auto& [key, curve] : curves) {
     const bool shown = std::any_of(keyed_.begin(), keyed_.end(), [&](const Keyed& k) { return k.key == key; });
     if (shown) continue;
     QLineSeries* line = addCurveUnfitted(decimatedForDisplay(curve));  // fitted once, below
     keyed_.push_back({key, line, lastBand_});
+    if (hiddenKeys_.contains(key)) showCurve(line, false);
   }
+  layoutLegend();
   fitAxes();
 }
 
@@ -214,10 +229,227 @@ AccelerationCurve AccelerationChart::decimatedForDisplay(const AccelerationCurve
 
 void AccelerationChart::clearCurves() {
   keyed_.clear();
+  for (const LegendEntry& e : legend_) delete e.box;  // with its swatch and text
+  legend_.clear();
+  hiddenKeys_.clear();
   chart()->removeAllSeries();
   readout_.clear();
+  layoutLegend();
   fitAxes();
   updateCursorGraphics();
+}
+
+void AccelerationChart::removeCurve(QLineSeries* series) {
+  if (!series) return;
+  QAreaSeries* band = nullptr;
+  for (const LegendEntry& e : legend_)
+    if (e.line == series) band = e.band;
+  keyed_.erase(std::remove_if(keyed_.begin(), keyed_.end(), [series](const Keyed& k) { return k.line == series; }),
+               keyed_.end());
+  removeLegendEntry(series);
+  for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(series), static_cast<QAbstractSeries*>(band)}) {
+    if (!s || !chart()->series().contains(s)) continue;
+    chart()->removeSeries(s);
+    delete s;
+  }
+  layoutLegend();
+  fitAxes();
+}
+
+QString AccelerationChart::keyOf(const QLineSeries* series) const {
+  for (const Keyed& k : keyed_)
+    if (k.line == series) return k.key;
+  return {};
+}
+
+void AccelerationChart::showCurve(QLineSeries* series, bool visible) {
+  if (!series) return;
+  series->setVisible(visible);
+  for (LegendEntry& e : legend_)
+    if (e.line == series) {
+      if (e.band) e.band->setVisible(visible);
+      styleLegendEntry(e);
+    }
+}
+
+void AccelerationChart::setCurveVisible(QLineSeries* series, bool visible) {
+  if (!series) return;
+  const QString key = keyOf(series);
+  if (!key.isEmpty()) {
+    if (visible) hiddenKeys_.remove(key);
+    else hiddenKeys_.insert(key);
+  }
+  showCurve(series, visible);
+  fitAxes();
+  if (cursorAngle_ >= 0.0) setCursorAngle(cursorAngle_);  // the readout lists the curves shown
+}
+
+void AccelerationChart::setKeyVisible(const QString& key, bool visible) {
+  if (visible) hiddenKeys_.remove(key);
+  else hiddenKeys_.insert(key);
+  for (const Keyed& k : keyed_)
+    if (k.key == key && k.line && k.line->isVisible() != visible) setCurveVisible(k.line, visible);
+}
+
+namespace {
+// `text` in lines no wider than `maxWidth`, broken at spaces (a longer word keeps its line).
+QStringList wrappedLines(const QString& text, const QFontMetricsF& fm, double maxWidth) {
+  if (fm.horizontalAdvance(text) <= maxWidth) return {text};
+  QStringList lines;
+  QString line;
+  for (const QString& word : text.split(QLatin1Char(' '))) {
+    const QString candidate = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+    if (!line.isEmpty() && fm.horizontalAdvance(candidate) > maxWidth) {
+      lines << line;
+      line = word;
+    } else {
+      line = candidate;
+    }
+  }
+  lines << line;
+  return lines;
+}
+
+constexpr double kLegendSide_px = 10.0;    // free space left and right of the rows
+constexpr double kLegendSwatch_px = 22.0;  // the line sample
+constexpr double kLegendGap_px = 5.0;      // sample to text
+constexpr double kLegendSpacing_px = 18.0; // between entries of a row
+constexpr double kLegendRowGap_px = 3.0;
+constexpr int kBottomMargin_px = 4;        // below the legend (the chart's margin without one)
+}  // namespace
+
+void AccelerationChart::addLegendEntry(QLineSeries* line, QAreaSeries* band) {
+  LegendEntry e;
+  e.line = line;
+  e.band = band;
+  e.box = new QGraphicsRectItem(chart());
+  e.box->setPen(Qt::NoPen);
+  e.box->setBrush(Qt::NoBrush);
+  e.box->setZValue(10);
+  e.box->setCursor(Qt::PointingHandCursor);
+  e.swatch = new QGraphicsLineItem(e.box);
+  e.text = new QGraphicsSimpleTextItem(e.box);
+  legend_.push_back(e);
+  styleLegendEntry(legend_.back());
+}
+
+void AccelerationChart::removeLegendEntry(const QLineSeries* line) {
+  for (auto it = legend_.begin(); it != legend_.end(); ++it)
+    if (it->line == line) {
+      delete it->box;
+      legend_.erase(it);
+      return;
+    }
+}
+
+void AccelerationChart::styleLegendEntry(LegendEntry& e) {
+  if (!e.line) return;
+  const bool shown = e.line->isVisible();
+  QPen pen = e.line->pen();
+  pen.setWidthF(std::min(pen.widthF(), 3.0));
+  if (!shown) pen.setColor(QColor(190, 190, 190));
+  e.swatch->setPen(pen);
+  e.text->setBrush(shown ? chart()->legend()->labelColor() : QColor(150, 150, 150));
+  QString tip = e.line->name();
+  if (e.band) tip += QLatin1Char('\n') + tr("Shaded: ±1σ between trials");
+  tip += QLatin1Char('\n') + (shown ? tr("Click to hide this curve") : tr("Hidden: click to show it"));
+  for (QGraphicsItem* item : {static_cast<QGraphicsItem*>(e.box), static_cast<QGraphicsItem*>(e.swatch),
+                              static_cast<QGraphicsItem*>(e.text)})
+    item->setToolTip(tip);
+}
+
+void AccelerationChart::layoutLegend() {
+  // Entries of curves deleted by others (removeSeries + delete) go first.
+  for (auto it = legend_.begin(); it != legend_.end();) {
+    if (it->line) {
+      ++it;
+      continue;
+    }
+    delete it->box;
+    it = legend_.erase(it);
+  }
+  const QFont font = chart()->legend()->font();
+  const QFontMetricsF fm(font);
+  const double chartWidth = chart()->size().width();
+  const double rowWidth = std::max(120.0, chartWidth - 2.0 * kLegendSide_px);
+  const double textWidth = rowWidth - kLegendSwatch_px - kLegendGap_px;
+  std::vector<QSizeF> sizes;
+  for (LegendEntry& e : legend_) {
+    e.text->setFont(font);
+    e.text->setText(wrappedLines(e.line->name(), fm, textWidth).join(QLatin1Char('\n')));
+    const QRectF tb = e.text->boundingRect();
+    sizes.emplace_back(kLegendSwatch_px + kLegendGap_px + tb.width(), std::max(tb.height(), fm.height()));
+  }
+  // Rows: as many entries as fit side by side.
+  std::vector<std::pair<size_t, size_t>> rows;  // [first, last)
+  double x = 0.0;
+  size_t first = 0;
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    const double w = (i > first ? kLegendSpacing_px : 0.0) + sizes[i].width();
+    if (i > first && x + w > rowWidth) {
+      rows.emplace_back(first, i);
+      first = i;
+      x = sizes[i].width();
+    } else {
+      x += w;
+    }
+  }
+  if (first < sizes.size()) rows.emplace_back(first, sizes.size());
+  double total = 0.0;
+  std::vector<double> rowHeights;
+  for (const auto& [a, b] : rows) {
+    double h = 0.0;
+    for (size_t i = a; i < b; ++i) h = std::max(h, sizes[i].height());
+    rowHeights.push_back(h);
+    total += h + (total > 0.0 ? kLegendRowGap_px : 0.0);
+  }
+  double y = chart()->size().height() - kBottomMargin_px - total;
+  for (size_t r = 0; r < rows.size(); ++r) {
+    double w = 0.0;
+    for (size_t i = rows[r].first; i < rows[r].second; ++i) w += sizes[i].width() + (i > rows[r].first ? kLegendSpacing_px : 0.0);
+    double left = std::max(kLegendSide_px, 0.5 * (chartWidth - w));  // rows centred
+    for (size_t i = rows[r].first; i < rows[r].second; ++i) {
+      LegendEntry& e = legend_[i];
+      e.box->setRect(0.0, 0.0, sizes[i].width(), sizes[i].height());
+      e.box->setPos(left, y + 0.5 * (rowHeights[r] - sizes[i].height()));
+      e.swatch->setLine(1.0, 0.5 * fm.height(), kLegendSwatch_px - 1.0, 0.5 * fm.height());
+      e.text->setPos(kLegendSwatch_px + kLegendGap_px, 0.0);
+      left += sizes[i].width() + kLegendSpacing_px;
+    }
+    y += rowHeights[r] + kLegendRowGap_px;
+  }
+  // The plot and its axes stay above the rows.
+  QMargins m = chart()->margins();
+  const int bottom = kBottomMargin_px + (rows.empty() ? 0 : static_cast<int>(std::ceil(total)) + 8);
+  if (m.bottom() != bottom) {
+    m.setBottom(bottom);
+    chart()->setMargins(m);
+  }
+}
+
+int AccelerationChart::legendEntryAt(const QPoint& viewportPos) const {
+  const QPointF p = mapToScene(viewportPos);
+  for (size_t i = 0; i < legend_.size(); ++i)
+    if (legend_[i].line && legend_[i].box->sceneBoundingRect().contains(p)) return static_cast<int>(i);
+  return -1;
+}
+
+QString AccelerationChart::legendText(int i) const {
+  if (i < 0 || i >= legendEntryCount()) return {};
+  return legend_[static_cast<size_t>(i)].text->text().replace(QLatin1Char('\n'), QLatin1Char(' '));
+}
+
+QString AccelerationChart::legendToolTip(int i) const {
+  return i < 0 || i >= legendEntryCount() ? QString() : legend_[static_cast<size_t>(i)].box->toolTip();
+}
+
+QRect AccelerationChart::legendEntryRect(int i) const {
+  if (i < 0 || i >= legendEntryCount()) return {};
+  return mapFromScene(legend_[static_cast<size_t>(i)].box->sceneBoundingRect()).boundingRect();
+}
+
+QLineSeries* AccelerationChart::legendSeries(int i) const {
+  return i < 0 || i >= legendEntryCount() ? nullptr : legend_[static_cast<size_t>(i)].line.data();
 }
 
 int AccelerationChart::curveCount() const {
@@ -249,6 +481,7 @@ void AccelerationChart::fitAxes() {
     }
   };
   for (QAbstractSeries* s : chart()->series()) {
+    if (!s->isVisible()) continue;  // a hidden curve (legend click) does not set the scale
     if (auto* l = qobject_cast<QLineSeries*>(s)) take(l->points());
     if (auto* a = qobject_cast<QAreaSeries*>(s)) {
       take(a->upperSeries()->points());
@@ -256,12 +489,24 @@ void AccelerationChart::fitAxes() {
     }
   }
   if (!any || hi <= lo) {
-    axisAccel_->setRange(any ? lo - 1.0 : -1.0, any ? hi + 1.0 : 1.0);
-    return;
+    lo = any ? lo - 1.0 : -1.0;
+    hi = any ? hi + 1.0 : 1.0;
+  } else {
+    // A small margin, exactly: the range is what is shown (no rounding outwards, which could
+    // add most of a tick step), the ticks sit at round values inside it.
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad;
   }
-  const double pad = 0.08 * (hi - lo);
-  axisAccel_->setRange(lo - pad, hi + pad);
-  axisAccel_->applyNiceNumbers();
+  const double raw = (hi - lo) / 5.0;  // about five tick steps
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double q = raw / decade;
+  const double step = (q < 1.5 ? 1.0 : q < 3.5 ? 2.0 : q < 7.5 ? 5.0 : 10.0) * decade;
+  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 6);
+  axisAccel_->setRange(lo, hi);
+  if (axisAccel_->tickInterval() != step) axisAccel_->setTickInterval(step);
+  const QString format = QStringLiteral("%.%1f").arg(decimals);
+  if (axisAccel_->labelFormat() != format) axisAccel_->setLabelFormat(format);
 }
 
 void AccelerationChart::setAngleRange(double from, double to) {
@@ -364,6 +609,19 @@ void AccelerationChart::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void AccelerationChart::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton && !(e->modifiers() & Qt::ShiftModifier)) {
+    const int i = legendEntryAt(e->position().toPoint());
+    if (i >= 0) {  // a legend entry: hide or show its curve
+      QLineSeries* line = legend_[static_cast<size_t>(i)].line;
+      const bool show = !line->isVisible();
+      setCurveVisible(line, show);
+      const QString key = keyOf(line);
+      if (!key.isEmpty()) emit curveVisibilityToggled(key, show);
+      legendPressed_ = true;
+      e->accept();
+      return;
+    }
+  }
   if (e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier))) {
     panning_ = true;
     panLast_ = e->position();
@@ -378,6 +636,11 @@ void AccelerationChart::mousePressEvent(QMouseEvent* e) {
 }
 
 void AccelerationChart::mouseReleaseEvent(QMouseEvent* e) {
+  if (legendPressed_) {
+    legendPressed_ = false;
+    e->accept();
+    return;
+  }
   if (panning_) {
     panning_ = false;
     e->accept();
@@ -392,6 +655,10 @@ void AccelerationChart::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void AccelerationChart::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (legendEntryAt(e->position().toPoint()) >= 0) {  // a second click on the legend, not a zoom reset
+    e->accept();
+    return;
+  }
   resetZoom();
   e->accept();
 }
@@ -419,6 +686,7 @@ void AccelerationChart::keyPressEvent(QKeyEvent* e) {
 
 void AccelerationChart::resizeEvent(QResizeEvent* e) {
   QChartView::resizeEvent(e);
+  layoutLegend();  // rows and wrapping follow the width
   updateCursorGraphics();
 }
 

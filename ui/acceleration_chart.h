@@ -6,7 +6,15 @@
 // Interaction: a crank-angle cursor follows the mouse and reads out every curve at
 // that angle; left drag zooms the angle range, the wheel zooms about the cursor,
 // middle (or Shift+left) drag pans, double-click or resetZoom() shows 0-360 degrees.
+//
+// The legend is the chart's own (Qt Charts' legend cuts names to one row with "…"):
+// one entry per curve in as many rows below the plot as needed, each name in full
+// (wrapped at spaces when it is wider than the chart), the full name as its tooltip. A
+// click on an entry hides or shows the curve (its spread band with it); the value axis
+// is fitted to the curves shown.
 #include <QChartView>
+#include <QPointer>
+#include <QSet>
 #include <QString>
 #include <QStringList>
 
@@ -50,6 +58,22 @@ class AccelerationChart : public QChartView {
   static AccelerationCurve decimatedForDisplay(const AccelerationCurve& c, int maxPoints = 1200);
   int curveCount() const;  // line series only (bands are not counted)
   QLineSeries* curve(int i) const;
+  // Removes a curve added before (with its band and legend entry) and deletes it.
+  void removeCurve(QLineSeries* series);
+
+  // Hides or shows a curve and its band, as a click on its legend entry does, and fits the
+  // value axis to the curves shown. A keyed curve's state is kept by key across setCurves
+  // (until setCurves is given a list without that key).
+  void setCurveVisible(QLineSeries* series, bool visible);
+  void setKeyVisible(const QString& key, bool visible);  // also for a key not drawn yet
+  bool isKeyVisible(const QString& key) const { return !hiddenKeys_.contains(key); }
+
+  // The legend as drawn: entries in curve order; text with its line breaks as spaces.
+  int legendEntryCount() const { return static_cast<int>(legend_.size()); }
+  QString legendText(int i) const;
+  QString legendToolTip(int i) const;
+  QRect legendEntryRect(int i) const;  // in viewport coordinates (where to click)
+  QLineSeries* legendSeries(int i) const;
 
   // Appends points to a curve added before; keeps the value axis fitted.
   void appendPoints(QLineSeries* series, const QList<QPointF>& points, bool replace = false);
@@ -75,6 +99,8 @@ class AccelerationChart : public QChartView {
  signals:
   void cursorMoved(double angle_deg);
   void angleRangeChanged(double from_deg, double to_deg);
+  // A click on the legend hid or showed a keyed curve (not sent for setKeyVisible).
+  void curveVisibilityToggled(const QString& key, bool visible);
 
  protected:
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -90,6 +116,24 @@ class AccelerationChart : public QChartView {
   QLineSeries* addCurveUnfitted(const AccelerationCurve& curve);  // addCurve without fitting the value axis
   void updateCursorGraphics();
   void setAngleRange(double from_deg, double to_deg);
+  void showCurve(QLineSeries* series, bool visible);  // series and band, legend style; no refit
+  QString keyOf(const QLineSeries* series) const;
+
+  struct LegendEntry {
+    QPointer<QLineSeries> line;
+    QPointer<QAreaSeries> band;
+    QGraphicsRectItem* box = nullptr;  // hit area and tooltip; holds the swatch and the text
+    QGraphicsLineItem* swatch = nullptr;
+    QGraphicsSimpleTextItem* text = nullptr;
+  };
+  void addLegendEntry(QLineSeries* line, QAreaSeries* band);
+  void removeLegendEntry(const QLineSeries* line);
+  void styleLegendEntry(LegendEntry& entry);
+  void layoutLegend();  // rows below the plot; the chart's bottom margin makes room for them
+  int legendEntryAt(const QPoint& viewportPos) const;
+  std::vector<LegendEntry> legend_;
+  QSet<QString> hiddenKeys_;
+  bool legendPressed_ = false;
 
   struct Keyed {
     QString key;

@@ -9,7 +9,9 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent>
@@ -20,6 +22,8 @@
 #include "core/analysis/explain.h"
 #include "core/study/study.h"
 #include "db/comparison_store.h"
+#include "ui/report/loop_closure_charts.h"
+#include "ui/report_chart_view.h"
 
 namespace jw::ui {
 
@@ -48,6 +52,42 @@ void setRow(QTableWidget* t, int row, const QStringList& cells) {
   }
 }
 
+// What the analysis found, as one paragraph (the numbers as the table shows them).
+QString summaryParagraph(const QJsonObject& r) {
+  auto d = [](const QJsonObject& o, const char* k) {
+    const QJsonValue v = o.value(QLatin1String(k));
+    return v.isDouble() ? v.toDouble() : NAN;
+  };
+  const QJsonObject in = r.value("input").toObject();
+  const QJsonObject cyc = r.value("cycle_averaged").toObject();
+  const double nf = d(r, "noise_floor_mps2");
+  QStringList claimed;
+  for (const QJsonValue& ev : r.value("effects").toArray()) {
+    const QJsonObject e = ev.toObject();
+    QString name = e.value("id").toString().replace('_', ' ');
+    if (!e.value("variant").toString().isEmpty()) name += QStringLiteral(" (%1)").arg(e.value("variant").toString());
+    claimed << QObject::tr("%1, which explains %2 % of the excess residual").arg(name, num(100.0 * d(e, "explained_fraction")));
+  }
+  QString text;
+  if (in.contains("simulation_id"))
+    text = QObject::tr("Against simulation %1 (scheme %2): ")
+               .arg(in.value("simulation_id").toInteger())
+               .arg(in.value("scheme").toString().isEmpty() ? QStringLiteral("?") : in.value("scheme").toString());
+  text += claimed.isEmpty() ? QObject::tr("no missing effect is significant; the residual is within what noise and model "
+                                          "sensitivity explain. ")
+                            : QObject::tr("the model lacked %1. ").arg(claimed.join(QObject::tr("; and ")));
+  text += QObject::tr("The residual of all samples goes from %1 to %2 m/s² RMS (%3 → %4 × the noise floor of %5 m/s² from the "
+                      "trial spread); its cycle average from %6 to %7 m/s² (noise %8 m/s², model-form floor %9 m/s²). ")
+              .arg(num(d(r, "rms_before_mps2")), num(d(r, "rms_after_mps2")), num(d(r, "rms_before_mps2") / nf),
+                   num(d(r, "rms_after_mps2") / nf), num(nf), num(d(cyc, "rms_before_mps2")), num(d(cyc, "rms_after_mps2")),
+                   num(d(cyc, "noise_floor_mps2")), num(d(r, "model_form_floor_mps2")));
+  QStringList left;
+  for (const QJsonValue& u : r.value("unexplained").toArray()) left << u.toObject().value("description").toString();
+  text += left.isEmpty() ? QObject::tr("Nothing is left unexplained above the noise floor.")
+                         : QObject::tr("Left unexplained: %1.").arg(left.join(QStringLiteral("; ")));
+  return text;
+}
+
 }  // namespace
 
 AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
@@ -69,9 +109,29 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(cancel_);
   bar->addWidget(new QLabel(tr("against")));
   bar->addWidget(against_);
-  bar->addWidget(status_, 1);
+  bar->addStretch(1);
+  // What the analysis found, in words: a paragraph across the panel.
+  summary_ = new QLabel;
+  summary_->setObjectName(QStringLiteral("explainSummary"));
+  summary_->setWordWrap(true);
+  summary_->setTextFormat(Qt::PlainText);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  summary_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Minimum);
+
+  auto* charts = new QSplitter(Qt::Horizontal);
+  charts->setObjectName(QStringLiteral("explainCharts"));
+  const char* names[3] = {"explainCycleChart", "explainResidualChart", "explainSpectrumChart"};
+  for (int i = 0; i < 3; ++i) {
+    charts_[i] = new ReportChartView;
+    charts_[i]->setObjectName(QLatin1String(names[i]));
+    charts->addWidget(charts_[i]);
+    charts->setCollapsible(i, false);
+  }
 
   errors_ = makeTable({tr("Residual (measured − simulated)"), tr("Before"), tr("After")}, QStringLiteral("explainErrors"));
+  errors_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  errors_->horizontalHeader()->setStretchLastSection(false);  // a stretched last section is at least 100 px wide
+  errors_->setSelectionMode(QAbstractItemView::NoSelection);
   effects_ = makeTable({tr("Chosen effect"), tr("Parameter"), tr("Value"), tr("± σ"), tr("Explained"), tr("Evidence")},
                        QStringLiteral("explainEffects"));
   candidates_ = makeTable({tr("Candidate"), tr("Variant"), tr("Score (ΔBIC)"), tr("Δχ²"), tr("p"), tr("Significant")},
@@ -85,29 +145,41 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(2000);
   log_->setPlaceholderText(tr("Progress of the analysis"));
+  details_ = new QTabWidget;
+  details_->setObjectName(QStringLiteral("explainDetails"));
+  details_->addTab(effects_, tr("Effects"));
+  details_->addTab(candidates_, tr("Candidates"));
+  details_->addTab(unexplained_, tr("Unexplained and notes"));
+  details_->addTab(log_, tr("Log"));
 
-  auto* top = new QSplitter(Qt::Horizontal);
-  top->addWidget(errors_);
-  top->addWidget(effects_);
-  top->setStretchFactor(0, 2);
-  top->setStretchFactor(1, 3);
-  auto* bottom = new QSplitter(Qt::Horizontal);
-  bottom->addWidget(candidates_);
-  bottom->addWidget(unexplained_);
-  bottom->addWidget(log_);
-  bottom->setStretchFactor(0, 3);
-  bottom->setStretchFactor(1, 2);
-  bottom->setStretchFactor(2, 2);
+  // Below the charts: the numbers before and after (as wide as their text) beside the details.
+  // A layout, not a splitter: it holds the table at the width its text needs (fitErrorTable).
+  auto* bottom = new QWidget;
+  auto* bottomLayout = new QHBoxLayout(bottom);
+  bottomLayout->setContentsMargins(0, 0, 0, 0);
+  errors_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Expanding);
+  details_->setMinimumWidth(240);  // the tables inside it scroll; the error table does not
+  bottomLayout->addWidget(errors_, 0);
+  bottomLayout->addWidget(details_, 1);
   auto* split = new QSplitter(Qt::Vertical);
-  split->addWidget(top);
+  split->setObjectName(QStringLiteral("explainSplit"));
+  split->addWidget(charts);
   split->addWidget(bottom);
+  split->setCollapsible(0, false);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  split->setSizes({380, 240});   // scaled to the panel on its first layout
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(bar);
+  layout->addWidget(status_);
+  layout->addWidget(summary_);
   layout->addWidget(split, 1);
+  clearReport();
 
   connect(explain_, &QPushButton::clicked, this, &AnalysisPanel::explainResidual);
   connect(cancel_, &QPushButton::clicked, this, &AnalysisPanel::cancel);
   connect(this, &AnalysisPanel::progressLine, log_, &QPlainTextEdit::appendPlainText);
+  connect(against_, &QComboBox::activated, this, [this] { userPicked_ = true; });
   updateButtons();
 }
 
@@ -118,20 +190,28 @@ AnalysisPanel::~AnalysisPanel() {
 
 void AnalysisPanel::setData(const ComparisonData& data) {
   data_ = data;
-  const qint64 keep = against_->currentData().toLongLong();
-  against_->clear();
-  QString expScheme;
+  qint64 exp = 0;
+  QString expScheme;  // the experiment's own scheme (ExperimentInfo::scheme, from its files' metadata)
   for (const auto& s : data.sources)
-    if (s.kind == QLatin1String("experiment")) expScheme = s.schemeKey;
-  int pick = -1;
+    if (s.kind == QLatin1String("experiment")) exp = s.id, expScheme = s.schemeKey;
+  // A choice the user made stays while the experiment does (a refresh); another
+  // experiment starts from the simulation of its own scheme.
+  if (exp != experimentId_) userPicked_ = false;
+  experimentId_ = exp;
+  const qint64 keep = userPicked_ ? against_->currentData().toLongLong() : 0;
+  against_->clear();
+  int kept = -1, own = -1, lastSim = -1;
   for (const auto& s : data.sources) {
     if (s.id <= 0 || s.kind == QLatin1String("experiment")) continue;  // the closed-form reference has no id
     against_->addItem(s.kind == QLatin1String("ideal") ? tr("%1 (sim %2)").arg(s.label).arg(s.id) : s.label, s.id);
     const int row = against_->count() - 1;
-    if (s.id == keep) pick = row;
-    else if (pick < 0 && s.schemeKey == expScheme) pick = row;
+    if (s.id == keep) kept = row;
+    if (own < 0 && !expScheme.isEmpty() && s.schemeKey == expScheme) own = row;
+    if (s.kind == QLatin1String("simulation")) lastSim = row;
   }
-  if (pick < 0) pick = against_->count() - 1;
+  if (kept < 0) userPicked_ = false;
+  // Without a simulation of its scheme: the last one with a model to explain against (not the ideal reference).
+  const int pick = kept >= 0 ? kept : own >= 0 ? own : lastSim >= 0 ? lastSim : against_->count() - 1;
   against_->setCurrentIndex(pick);
   updateButtons();
 }
@@ -183,6 +263,7 @@ void AnalysisPanel::explainResidual() {
   running_ = true;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   log_->clear();
+  details_->setCurrentWidget(log_);
   status_->setText(tr("Explaining the residual of experiment %1 against simulation %2…").arg(exp).arg(sim));
   updateButtons();
   const QString path = path_;
@@ -197,6 +278,7 @@ void AnalysisPanel::explainResidual() {
     const Outcome o = w->result();
     updateButtons();
     if (o.ok) {
+      details_->setCurrentWidget(effects_);
       showReport(o.json, o.stored ? tr("stored in comparison %1").arg(comparisonId_) : tr("not stored (unsaved comparison)"));
       if (o.stored) emit stored(comparisonId_);
     } else {
@@ -266,6 +348,37 @@ void AnalysisPanel::clearReport() {
   effects_->setRowCount(0);
   candidates_->setRowCount(0);
   unexplained_->clear();
+  summary_->clear();
+  summary_->setVisible(false);
+  for (auto* c : charts_) c->clear(tr("Explain residual draws here the measured mean against the model before and after the "
+                                      "fit, the residual, and its spectrum."));
+  fitErrorTable();
+}
+
+// As wide and tall as its text, so that it reads without scrolling.
+void AnalysisPanel::fitErrorTable() {
+  errors_->resizeColumnsToContents();
+  errors_->resizeRowsToContents();
+  // from the text, not the current widths (the last column stretches to what it is given)
+  const QAbstractItemView* view = errors_;
+  int w = 2 * errors_->frameWidth() + errors_->verticalScrollBar()->sizeHint().width();
+  for (int c = 0; c < errors_->columnCount(); ++c)
+    w += std::max(view->sizeHintForColumn(c), errors_->horizontalHeader()->sectionSizeHint(c));
+  int h = 2 * errors_->frameWidth() + errors_->horizontalHeader()->sizeHint().height();
+  for (int r = 0; r < errors_->rowCount(); ++r) h += errors_->rowHeight(r);
+  errors_->setMinimumSize(w, h);
+  errors_->setMaximumWidth(w);
+}
+
+void AnalysisPanel::showCharts(const QByteArray& json) {
+  const nlohmann::json j = nlohmann::json::parse(json.constData(), json.constData() + json.size(), nullptr, false);
+  const auto curves = analysis::LoopClosureCurves::fromJson(j.is_object() && j.contains("curves") ? j["curves"] : nlohmann::json());
+  const auto specs = report::loopClosureCharts(curves);
+  for (int i = 0; i < 3; ++i) {
+    if (i < static_cast<int>(specs.size())) charts_[i]->setSpec(specs[i]);
+    else charts_[i]->clear(tr("This analysis has no curves stored with it (made before they were kept): run Explain residual "
+                              "again to draw them."));
+  }
 }
 
 void AnalysisPanel::showReport(const QByteArray& json, const QString& origin) {
@@ -290,7 +403,8 @@ void AnalysisPanel::showReport(const QByteArray& json, const QString& origin) {
   setRow(errors_, 4, {tr("Model-form floor [m/s²]"), num(mff), num(mff)});
   setRow(errors_, 5, {tr("χ² (%1 elements)").arg(cyc.value("elements").toInt()), num(d(cyc, "chi2_before")),
                       num(d(cyc, "chi2_after"))});
-  errors_->resizeColumnsToContents();
+  fitErrorTable();
+  showCharts(json);
 
   const QJsonArray effects = r.value("effects").toArray();
   int row = 0;
@@ -341,6 +455,8 @@ void AnalysisPanel::showReport(const QByteArray& json, const QString& origin) {
   if (text.isEmpty()) text << tr("Nothing left unexplained above the noise floor.");
   for (const QJsonValue& n : r.value("notes").toArray()) text << tr("Note: %1").arg(n.toString());
   unexplained_->setPlainText(text.join('\n'));
+  summary_->setText(summaryParagraph(r));
+  summary_->setVisible(true);
   status_->setText(tr("%1 effect(s); RMS residual %2 → %3 m/s² (%4 → %5 × noise floor); %6 engine runs, %7 s; %8")
                        .arg(effects.size())
                        .arg(num(d(r, "rms_before_mps2")), num(d(r, "rms_after_mps2")), num(d(r, "rms_before_mps2") / nf),

@@ -9,7 +9,14 @@
 // evidence, the runner-up candidates with their scores and what stays
 // unexplained. A result on a stored comparison is stored in it
 // (statistics_json.loop_closure); opening a stored comparison shows its
-// stored analysis.
+// stored analysis. The curves stored with the analysis are drawn as the
+// report draws them (report::loopClosureCharts): measured against the model
+// before and after over the crank cycle, the residual before and after, and
+// its spectrum with the explained and unexplained lines marked; the numbers
+// before and after sit in a table beside the details (effects, candidates,
+// notes, progress log), and a paragraph says what the analysis found.
+// "against" offers the comparison's simulations, the one of the experiment's
+// own scheme first; a choice the user made is kept while the experiment stays.
 #include <QByteArray>
 #include <QFutureWatcher>
 #include <QThreadPool>
@@ -24,9 +31,12 @@ class QComboBox;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
+class QTabWidget;
 class QTableWidget;
 
 namespace jw::ui {
+
+class ReportChartView;
 
 class AnalysisPanel : public QWidget {
   Q_OBJECT
@@ -54,6 +64,10 @@ class AnalysisPanel : public QWidget {
   QTableWidget* candidatesTable() const { return candidates_; }
   QPlainTextEdit* logView() const { return log_; }
   QLabel* statusLabel() const { return status_; }
+  QLabel* summaryLabel() const { return summary_; }
+  QTabWidget* detailTabs() const { return details_; }
+  // [0] measured and model over the crank cycle, [1] residual before and after, [2] residual spectrum.
+  ReportChartView* chartView(int i) const { return i >= 0 && i < 3 ? charts_[i] : nullptr; }
 
  signals:
   void progressLine(const QString& line);
@@ -67,9 +81,13 @@ class AnalysisPanel : public QWidget {
     QByteArray json;
   };
   void showReport(const QByteArray& json, const QString& origin);
+  void showCharts(const QByteArray& json);
   void clearReport();
   void updateButtons();
+  void fitErrorTable();
   ComparisonData data_;
+  qint64 experimentId_ = 0;  // of data_
+  bool userPicked_ = false;  // "against" chosen by the user for this experiment
   QString path_;
   qint64 comparisonId_ = 0;
   QByteArray report_;
@@ -81,6 +99,9 @@ class AnalysisPanel : public QWidget {
   QPushButton* cancel_ = nullptr;
   QComboBox* against_ = nullptr;
   QLabel* status_ = nullptr;
+  QLabel* summary_ = nullptr;
+  ReportChartView* charts_[3] = {nullptr, nullptr, nullptr};
+  QTabWidget* details_ = nullptr;
   QTableWidget* errors_ = nullptr;
   QTableWidget* effects_ = nullptr;
   QTableWidget* candidates_ = nullptr;

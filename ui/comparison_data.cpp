@@ -7,9 +7,9 @@
 
 #include <cmath>
 #include <algorithm>
-#include <map>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -128,21 +128,48 @@ bool isReferenceStudy(const QByteArray& studyJson) {
   return QJsonDocument::fromJson(studyJson).object().value("name").toString() == QLatin1String("RSSP reference platform");
 }
 
-ComparisonSelection defaultSelection(db::Project& p) {
-  ComparisonSelection sel;
-  const auto studies = db::listItems(p, db::ItemKind::Study);
-  const qint64 firstStudy = studies.empty() ? 0 : studies.front().id;
-  std::map<QString, qint64> latest;  // scheme -> newest done simulation
-  for (const auto& s : db::listItems(p, db::ItemKind::Simulation)) {
-    const db::SimulationInfo info = db::loadSimulation(p, s.id);
-    if (info.status != QLatin1String("done") || (firstStudy && info.study_id != firstStudy)) continue;
-    latest[info.scheme_key] = s.id;
-  }
-  for (const auto& [k, id] : latest) sel.simulationIds.push_back(id);
-  const auto experiments = db::listItems(p, db::ItemKind::Experiment);
-  if (!experiments.empty()) sel.experimentId = experiments.back().id;
-  return sel;
+namespace {
+
+// The socket map of simulation `id`, if it has one, appended to `maps`.
+void addShellMap(db::Project& p, qint64 id, const QString& name, const QString& schemeKey, std::vector<ShellWearMap>& maps) {
+  for (auto& m : db::loadWearMaps(p, id))
+    if (m.surface == "socket") {
+      ShellWearMap w;
+      w.label = QObject::tr("%1 (sim %2)").arg(name).arg(id);
+      w.schemeKey = schemeKey;
+      w.simulationId = id;
+      w.quadrantMax_m = quadrantMaxDepth_m(m);
+      w.map = std::move(m);
+      maps.push_back(std::move(w));
+      return;
+    }
 }
+
+// Wear maps are not curves to switch on and off: beside the shown runs' maps go
+// the newest wear prediction of every other scheme of the same study (so the
+// uncoated and the coated shell show side by side whichever curves are checked).
+void addCompanionShellMaps(db::Project& p, qint64 studyId, std::vector<ShellWearMap>& maps) {
+  QSqlQuery q(p.db());
+  q.prepare(QStringLiteral("SELECT s.id, s.name, s.scheme_key FROM simulations s WHERE s.study_id = ? AND "
+                           "s.status = 'done' AND EXISTS (SELECT 1 FROM wear_maps w WHERE w.simulation_id = s.id "
+                           "AND w.surface = 'socket') ORDER BY s.id DESC"));
+  q.addBindValue(studyId);
+  if (!q.exec()) return;
+  std::vector<std::tuple<qint64, QString, QString>> newest;
+  while (q.next()) {
+    const QString key = q.value(2).toString();
+    const auto has = [&](const QString& k) {
+      return std::any_of(maps.begin(), maps.end(), [&](const ShellWearMap& m) { return m.schemeKey == k; }) ||
+             std::any_of(newest.begin(), newest.end(), [&](const auto& t) { return std::get<2>(t) == k; });
+    };
+    if (!has(key)) newest.emplace_back(q.value(0).toLongLong(), q.value(1).toString(), key);
+  }
+  for (const auto& [id, name, key] : newest) addShellMap(p, id, name, key, maps);
+  std::stable_sort(maps.begin(), maps.end(),
+                   [](const ShellWearMap& a, const ShellWearMap& b) { return a.schemeKey < b.schemeKey; });
+}
+
+}  // namespace
 
 ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
   ComparisonData out;
@@ -159,17 +186,7 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
         continue;
       }
       // The wear map first: a run's map is shown even if its curves cannot be.
-      for (auto& m : db::loadWearMaps(p, id))
-        if (m.surface == "socket") {
-          ShellWearMap w;
-          w.label = QObject::tr("%1 (sim %2)").arg(s.info.name).arg(id);
-          w.schemeKey = s.info.scheme_key;
-          w.simulationId = id;
-          w.quadrantMax_m = quadrantMaxDepth_m(m);
-          w.map = std::move(m);
-          out.shellMaps.push_back(std::move(w));
-          break;
-        }
+      addShellMap(p, s.info.id, s.info.name, s.info.scheme_key, out.shellMaps);
       const auto channels = db::loadSimulationChannels(p, id);
       s.cycle = sim::lastCrankCycle(channels);
       sims.push_back(std::move(s));
@@ -177,6 +194,7 @@ ComparisonData buildComparison(db::Project& p, const ComparisonSelection& sel) {
       out.notes << QObject::tr("simulation %1: %2").arg(id).arg(QString::fromStdString(e.what()));
     }
   }
+  if (!sims.empty()) addCompanionShellMaps(p, sims.front().info.study_id, out.shellMaps);
   if (!sims.empty()) {
     out.crankSpeed_rpm = studySpeedRpm(sims.front().info.study_json);
     const double r = studyShellRadius(sims.front().info.study_json);

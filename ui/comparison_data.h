@@ -77,9 +77,7 @@ QColor schemeColour(const QString& schemeKey, bool measured = false);
 
 ComparisonData buildComparison(db::Project& project, const ComparisonSelection& selection);
 
-// The default selection of a project: the latest finished simulation of each scheme
-// of the first study, and the latest experiment.
-ComparisonSelection defaultSelection(db::Project& project);
+// What a project shows on open: ui/comparison_defaults.h (jw_ui).
 
 // Maximum depth per quadrant of the shell around its x axis (azimuth atan2(z, y)
 // from +y towards +z: [0,90), [90,180), [180,270), [270,360) degrees) of a map

@@ -113,6 +113,15 @@ ComparisonView::ComparisonView(QWidget* parent) : QWidget(parent) {
       syncing_ = false;
     });
   }
+  // A source hidden from the legend of one quantity is hidden from the others (the same
+  // key on the acceleration, displacement and velocity tabs; residuals have their own).
+  for (AccelerationChart* c : {accel_, disp_, vel_})
+    connect(c, &AccelerationChart::curveVisibilityToggled, this, [this, c](const QString& key, bool visible) {
+      if (visible) hidden_.remove(key);
+      else hidden_.insert(key);
+      for (AccelerationChart* o : {accel_, disp_, vel_})
+        if (o != c) o->setKeyVisible(key, visible);
+    });
 }
 
 AccelerationChart* ComparisonView::currentChart() const {
@@ -142,8 +151,10 @@ void ComparisonView::setData(const ComparisonData& data, const QString& title) {
                        ? tr("Residual: measured minus simulated")
                        : tr("Residual: simulated minus ideal joints"));
   std::vector<std::pair<QString, AccelerationCurve>> a, x, v, r;
+  QSet<QString> keys;
   for (const SourceCurves& s : data.sources) {
     const QString key = QStringLiteral("%1/%2/%3/%4").arg(s.kind).arg(s.id).arg(s.label).arg(s.angle_deg.size());
+    keys.insert(key);
     AccelerationCurve c;
     c.name = s.label;
     c.colour = s.colour;
@@ -174,6 +185,7 @@ void ComparisonView::setData(const ComparisonData& data, const QString& title) {
     c.accel_mps2 = rc.residual_mps2;
     r.push_back({rc.label + QString::number(rc.angle_deg.size()), c});
   }
+  hidden_.intersect(keys);  // a source no longer shown is forgotten: shown again, it is visible
   pending_[AccelerationTab] = std::move(a);
   pending_[DisplacementTab] = std::move(x);
   pending_[VelocityTab] = std::move(v);
@@ -189,6 +201,8 @@ void ComparisonView::setData(const ComparisonData& data, const QString& title) {
 void ComparisonView::applyPending(int tab) {
   if (tab < 0 || tab > ResidualTab || !dirty_[tab]) return;
   AccelerationChart* charts[] = {accel_, disp_, vel_, resid_};
+  if (tab != ResidualTab)  // what the legends of the other quantities hid
+    for (const auto& [key, curve] : pending_[tab]) charts[tab]->setKeyVisible(key, !hidden_.contains(key));
   charts[tab]->setCurves(pending_[tab]);
   charts[tab]->zoomToAngles(accel_->visibleFrom_deg(), accel_->visibleTo_deg());
   dirty_[tab] = false;
@@ -285,11 +299,7 @@ void ComparisonView::appendLive(qint64 id, const QString& label, const QColor& c
 void ComparisonView::removeLive(qint64 id) {
   auto it = std::find_if(live_.begin(), live_.end(), [id](const Live& l) { return l.id == id; });
   if (it == live_.end()) return;
-  for (auto [chart, s] : {std::pair{accel_, it->accel}, {disp_, it->disp}, {vel_, it->vel}}) {
-    if (!s) continue;
-    chart->chart()->removeSeries(s);
-    delete s;
-  }
+  for (auto [chart, s] : {std::pair{accel_, it->accel}, {disp_, it->disp}, {vel_, it->vel}}) chart->removeCurve(s);
   live_.erase(it);
 }
 

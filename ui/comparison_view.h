@@ -3,7 +3,10 @@
 // angle on their own tabs (measured mean with its trial spread as a band, the
 // ideal-joint reference dashed, one colour per scheme everywhere), and the Table-7
 // statistics. Zoom 120-240 degrees in one click; charts to PNG/SVG, table to CSV or
-// to the clipboard as text. It draws ComparisonData; it computes nothing.
+// to the clipboard as text. It draws ComparisonData; it computes nothing. A source
+// hidden by a click on its legend entry is hidden on every quantity tab (until it leaves
+// the comparison); each chart's value axis fits the curves shown.
+#include <QSet>
 #include <QWidget>
 
 #include "ui/acceleration_chart.h"
@@ -84,6 +87,7 @@ class ComparisonView : public QWidget {
   QPlainTextEdit* notes_ = nullptr;
   AnalysisPanel* analysis_ = nullptr;
   bool syncing_ = false;
+  QSet<QString> hidden_;  // keys of the sources hidden by a legend click (all quantity tabs)
   // Curves of hidden tabs wait until their tab is shown (drawing costs GUI time).
   std::vector<std::pair<QString, AccelerationCurve>> pending_[4];
   bool dirty_[4] = {false, false, false, false};

@@ -58,6 +58,7 @@
 #include "jw/version.h"
 #include "ui/acceleration_chart.h"
 #include "ui/analysis_panel.h"
+#include "ui/comparison_defaults.h"
 #include "ui/comparison_view.h"
 #include "ui/experiment_form.h"
 #include "ui/import_dialog.h"
@@ -398,9 +399,15 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
                        : tr("Created project %1 with the reference study").arg(session_->path()));
   showProject();
   if (!existed && autoRun_) {
-    log_->append(tr("New project: running the study's schemes once so the chart shows the clearance curves, "
-                    "then adding the synthetic demo experiments"));
-    const auto rows = runAllSchemes();
+    log_->append(tr("New project: running the study's schemes once so the chart shows the clearance curves "
+                    "(schemes 2 and 3 with a %1 h wear prediction, for the wear maps), then adding the synthetic "
+                    "demo experiments")
+                     .arg(jw::db::kDefaultWearHours));
+    std::vector<int> rows;
+    if (const qint64 study = firstStudyId(); study != 0)
+      for (const auto& r : jw::db::defaultProjectRuns(session_->project(), study))
+        if (const int row = enqueue(study, r.schemeKey, r.overrides.cycles, r.overrides.wear_hours); row >= 0)
+          rows.push_back(row);
     demoRows_ = std::set<int>(rows.begin(), rows.end());
   }
   return true;
@@ -768,8 +775,11 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
                    .arg(j.message.isEmpty() ? QString() : QStringLiteral(": ") + j.message),
                level);
   if (!session_) return;
-  if (demoRows_.erase(row) && demoRows_.empty()) addDemoExperiments();
+  // The new project's last run: the demo experiments follow. After this run is shown
+  // (below), so that showing it does not add it to the demo comparison the demo opens.
+  const bool startDemo = demoRows_.erase(row) && demoRows_.empty();
   if (state != RunState::Done) {
+    if (startDemo) addDemoExperiments();
     refreshTreeLater();
     return;
   }
@@ -786,12 +796,13 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
     QString error;
   };
   auto* watcher = new QFutureWatcher<Read>(this);
-  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, path, simulationId] {
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, path, simulationId, startDemo] {
     watcher->deleteLater();
     if (!session_ || session_->path() != path) return;
     const Read r = watcher->result();
     if (!r.error.isEmpty()) {
       log_->append(tr("Cannot read the project: %1").arg(r.error), LogPanel::Level::Error);
+      if (startDemo) addDemoExperiments();
       return;
     }
     GuiStepTimer cost("finished run applied");
@@ -813,6 +824,7 @@ void MainWindow::onRunFinished(int row, qint64 simulationId, RunState state) {
       saveViewSettings();
     }
     if (ticket == treeTicket_) applyOutline(r.outline);  // else a newer read is under way
+    if (startDemo) addDemoExperiments();
   });
   watcher->setFuture(QtConcurrent::run(&readPool_, [path, unknown]() -> Read {
     yieldToGuiThread();

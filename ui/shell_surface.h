@@ -1,22 +1,11 @@
 #pragma once
-// Triangulated surface of the socket shell for the 3D view, in millimetres.
+// Triangulated surface of the socket shell for the 3D view, in millimetres, coloured by
+// a stored wear map. (No placeholder field: without a wear map the panel shows none.)
 #include <QString>
 
 #include <vtkSmartPointer.h>
 
 class vtkPolyData;
-
-namespace jw::ui {
-
-// Name of the point array holding the placeholder field (see makeShellSurface).
-inline const QString kPlaceholderScalarName = QStringLiteral("placeholder_z_um");
-
-// A sphere of radius `shellRadius_m` centred on the joint, drawn in mm. Until wear maps
-// exist it carries a PLACEHOLDER point field: the shell's z coordinate in micrometres,
-// so the colour bar and the map are exercised. It is not wear.
-vtkSmartPointer<vtkPolyData> makeShellSurface(double shellRadius_m);
-
-}  // namespace jw::ui
 
 namespace jw::results {
 struct WearMap;

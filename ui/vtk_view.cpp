@@ -5,6 +5,7 @@
 #include <QPointer>
 #include <QRegularExpression>
 #include <QThread>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -202,6 +203,16 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent) {
   caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   caption_->GetPositionCoordinate()->SetValue(0.02, 0.97);
   renderer_->AddViewProp(caption_);
+
+  message_ = vtkSmartPointer<vtkTextActor>::New();
+  message_->GetTextProperty()->SetFontSize(16);
+  message_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+  message_->GetTextProperty()->SetJustificationToCentered();
+  message_->GetTextProperty()->SetVerticalJustificationToCentered();
+  message_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  message_->GetPositionCoordinate()->SetValue(0.5, 0.5);
+  message_->VisibilityOff();
+  renderer_->AddViewProp(message_);
 }
 
 VtkView::~VtkView() {
@@ -236,15 +247,16 @@ VtkView::~VtkView() {
   window_->RemoveAllObservers();
 }
 
-void VtkView::setSurface(vtkPolyData* surface, const QString& scalarName, const QString& barTitle) {
+void VtkView::setSurface(vtkPolyData* surface, const QString& scalarName, const QString& barTitle, double rangeLo,
+                         double rangeHi) {
   vtkSmartPointer<vtkPolyData> keep = surface;
-  change([this, keep, scalarName, barTitle] {
+  change([this, keep, scalarName, barTitle, rangeLo, rangeHi] {
     const QByteArray name = scalarName.toUtf8();
     mapper_->SetInputData(keep);
     mapper_->SelectColorArray(name.constData());
     if (vtkDataArray* a = keep ? keep->GetPointData()->GetArray(name.constData()) : nullptr) {
-      double range[2];
-      a->GetRange(range, 0);
+      double range[2] = {rangeLo, rangeHi};
+      if (!std::isfinite(rangeLo) || !std::isfinite(rangeHi)) a->GetRange(range, 0);
       if (range[1] <= range[0]) range[1] = range[0] + 1.0;  // a uniform field still needs a bar
       mapper_->SetScalarRange(range);
       mapper_->GetLookupTable()->SetRange(range);
@@ -274,13 +286,26 @@ void VtkView::setCaption(const QString& text) {
   change([this, text] { caption_->SetInput(text.toUtf8().constData()); });
 }
 
+void VtkView::setMessage(const QString& text) {
+  change([this, text] {
+    message_->SetInput(text.toUtf8().constData());
+    message_->SetVisibility(!text.isEmpty());
+  });
+}
+
+void VtkView::setHomeView(const std::array<double, 3>& towardsViewer, const std::array<double, 3>& viewUp) {
+  homeTowardsViewer_ = towardsViewer;
+  homeUp_ = viewUp;
+}
+
 void VtkView::resetCamera() {
-  change([this] {
+  // The home as it is now (the change may run after the frame under way).
+  change([this, eye = homeTowardsViewer_, up = homeUp_] {
     vtkCamera* cam = renderer_->GetActiveCamera();
-    // Oblique view from above: the socket's pole (z) stays up on screen.
     cam->SetFocalPoint(0, 0, 0);
-    cam->SetPosition(1.0, -1.6, 0.9);
-    cam->SetViewUp(0, 0, 1);
+    cam->SetPosition(eye[0], eye[1], eye[2]);
+    cam->SetViewUp(up[0], up[1], up[2]);
+    // Centred on the scene's bounds, seen from the same direction.
     renderer_->ResetCamera();
     cam->Zoom(0.95);
   });
@@ -564,6 +589,16 @@ void VtkView::wheelEvent(QWheelEvent* e) {
     if (dy > 0) interactor_->MouseWheelForwardEvent();
     else if (dy < 0) interactor_->MouseWheelBackwardEvent();
   });
+}
+
+void VtkView::keyPressEvent(QKeyEvent* e) {
+  // "r" as in VTK's own interactor styles: back to the home view.
+  if (e->key() == Qt::Key_R && !(e->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier))) {
+    resetCamera();
+    e->accept();
+    return;
+  }
+  QWidget::keyPressEvent(e);
 }
 
 void VtkView::enterEvent(QEnterEvent* e) {

@@ -1,7 +1,9 @@
 #pragma once
 // A VTK scene in a Qt 6 widget (no Qt 5, no GUISupportQt). Shows one surface coloured
 // by a named point scalar, with a colour bar, and rotates/zooms it with the mouse
-// (trackball camera). The wear panel shows wear maps here.
+// (trackball camera). The wear panel shows wear maps here. The camera's home (where
+// resetCamera, the "r" key and View > Reset 3D Camera return to) is set by the owner,
+// e.g. looking at the worn zone.
 //
 // VTK renders off-screen on a render thread of the view's own, in an OpenGL context of
 // its own (a QOpenGLContext on a QOffscreenSurface); the widget paints the last frame
@@ -17,6 +19,8 @@
 #include <QString>
 #include <QWidget>
 
+#include <array>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -44,10 +48,21 @@ class VtkView : public QWidget {
   ~VtkView() override;
 
   // Displays `surface` coloured by its point array `scalarName`; `barTitle` names the
-  // quantity and unit on the colour bar. The view keeps a reference to `surface`.
-  void setSurface(vtkPolyData* surface, const QString& scalarName, const QString& barTitle);
-  // A line of text in the top-left corner (e.g. what the field is, or that it is a placeholder).
+  // quantity and unit on the colour bar. The colours span rangeLo..rangeHi (the array's
+  // units) where both are given, else the array's range. The view keeps a reference to
+  // `surface`; null shows no surface and no bar.
+  void setSurface(vtkPolyData* surface, const QString& scalarName, const QString& barTitle, double rangeLo = NAN,
+                  double rangeHi = NAN);
+  // A line of text in the top-left corner (e.g. what the field is).
   void setCaption(const QString& text);
+  // Text in the middle of the view (e.g. why nothing is shown); "" for none.
+  void setMessage(const QString& text);
+  // The home view: the camera looks at the scene's centre from `towardsViewer` (from the
+  // centre to the eye) with `viewUp` up; resetCamera goes there. Default: obliquely from
+  // above, (1, -1.6, 0.9), z up.
+  void setHomeView(const std::array<double, 3>& towardsViewer, const std::array<double, 3>& viewUp);
+  std::array<double, 3> homeDirection() const { return homeTowardsViewer_; }
+  // Back to the home view, the whole scene in sight.
   void resetCamera();
   // Changes the scene (e.g. adds or removes actors) and draws it again: `change` runs on
   // the render thread, with the OpenGL context current, before the next frame (in the
@@ -90,6 +105,7 @@ class VtkView : public QWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
   void enterEvent(QEnterEvent* e) override;
   void leaveEvent(QEvent* e) override;
 
@@ -120,6 +136,9 @@ class VtkView : public QWidget {
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkScalarBarActor> scalarBar_;
   vtkSmartPointer<vtkTextActor> caption_;
+  vtkSmartPointer<vtkTextActor> message_;
+  std::array<double, 3> homeTowardsViewer_{1.0, -1.6, 0.9};
+  std::array<double, 3> homeUp_{0.0, 0.0, 1.0};
   std::vector<std::function<void()>> held_;  // changes waiting for the frame under way
   std::vector<std::function<void(vtkRenderer*)>> onRenderThread_;  // edit()s for the next frame
   QImage frame_;       // the last rendered frame, RGB32, devicePixelRatio set

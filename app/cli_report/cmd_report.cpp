@@ -1,8 +1,8 @@
 // jointwear-cli report PROJECT.jwdb --comparison ID --pdf OUT.pdf [--html OUT.html] [--csv DIR]:
 // a stored comparison as a PDF / HTML / CSV report (ui/report). Compiled in only
 // with the GUI libraries (JW_BUILD_GUI). Without a display Qt runs on the
-// offscreen platform and the wear maps are left out with a note (Debian's VTK
-// renders through X; `xvfb-run jointwear-cli report ...` gives them).
+// offscreen platform; the wear maps are drawn in software, so the report is the
+// same with or without one.
 #include <QApplication>
 #include <QFileInfo>
 
@@ -77,8 +77,9 @@ const jw::cli::CliRegistration reg(
     {"report",
      "report PROJECT.jwdb --comparison ID [--pdf OUT.pdf] [--html OUT.html] [--csv DIR] [--page a4|letter] "
      "[--title TEXT] [--no-wear-images] [--store] [--quiet]",
-     "Export a stored comparison as a PDF / self-contained HTML report and CSV tables (wear map images need a "
-     "display: run under xvfb-run).",
+     "Export a stored comparison as a PDF / self-contained HTML report and CSV tables. Page 1 summarises it "
+     "(what was compared, the key figures, a one-sentence verdict); the figures, Table 7 and the parameters that "
+     "differ follow, each study's full parameter list in an appendix. No display is needed.",
      {{"PROJECT.jwdb", "The project file."}},
      {{"comparison", "ID", "The stored comparison to report (required)", ""},
       {"pdf", "OUT.pdf", "Write the PDF report", ""},

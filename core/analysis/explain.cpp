@@ -6,6 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <map>
 #include <mutex>
@@ -881,6 +884,114 @@ double nonSynchronousAmplitude(const Sim& sim, int N, double f, double halfWidth
 struct Tone {
   double f = 0, amp = 0, ratio = 0;
 };
+
+// ---------------------------------------------------------------- curves
+
+constexpr int kCurvePoints = 720;      // points of the crank cycle kept for the pictures (at most)
+constexpr int kSpectrumPoints = 800;   // logarithmic frequency steps of the stored spectrum (at most)
+
+// Amplitude spectrum of residuals r (one per trial, their first L samples): Hann
+// window, amplitude-corrected (a sinusoid of amplitude A gives A at its bin),
+// power-averaged over the trials. Bins 0..L/2.
+std::vector<double> residualAmplitudeSpectrum(const std::vector<std::vector<double>>& r, std::size_t L) {
+  std::vector<double> hann(L);
+  double sw = 0;
+  for (std::size_t i = 0; i < L; ++i) sw += hann[i] = 0.5 - 0.5 * std::cos(kTwoPi * i / L);
+  std::vector<double> p(L / 2 + 1, 0.0);
+  for (const auto& x : r) {
+    std::vector<double> y(L);
+    for (std::size_t i = 0; i < L; ++i) y[i] = x[i] * hann[i];
+    const auto X = rfft(y);  // scaled by 1/L
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const double f = (j == 0 || 2 * j == L) ? 1.0 : 2.0;
+      p[j] += std::pow(f * std::abs(X[j]) * static_cast<double>(L) / sw, 2) / static_cast<double>(r.size());
+    }
+  }
+  for (double& v : p) v = std::sqrt(v);
+  return p;
+}
+
+// What the analysis shows as pictures, from what it holds: the grand mean and the
+// trial means on its crank-angle grid, the nominal and the final model's
+// prediction (predictionGrid: the very model whose residual rms_before/after and
+// cycle_rms_before/after measure), and the raw residuals of all samples before
+// and after (after: the final model, base vibration removed when fitted).
+LoopClosureCurves buildCurves(const Analysis& A, const std::vector<std::vector<double>>& trialMeans, const Sim& nominal,
+                              double shift0, const Sim& finalSim, double finalShift,
+                              const std::vector<std::vector<double>>& rawBefore,
+                              const std::vector<std::vector<double>>& rawAfter, const ExplainReport& rep) {
+  LoopClosureCurves c;
+  const int N = A.N_;
+  if (N < 2 || static_cast<int>(A.Mgrid_.size()) != N) return c;
+  const auto gNom = A.predictionGrid(nominal.S, shift0);
+  const auto gFin = A.predictionGrid(finalSim.S, finalShift);
+  // The spread: between the trials' cycle averages; with one trial, between its revolutions.
+  std::vector<std::vector<double>> spreadOf = trialMeans;
+  if (spreadOf.size() < 2 && !A.trials_.empty()) spreadOf = signal::resampleOnCrankAngle(A.trials_[0].thAll, A.trials_[0].aAll, N).cycles;
+  const int M = std::min(N, kCurvePoints);
+  for (int i = 0; i < M; ++i) {
+    const int j = static_cast<int>(std::lround(static_cast<double>(i) * N / M)) % N;
+    c.angle_deg.push_back(360.0 * j / N);
+    c.measured_mean_mps2.push_back(A.Mgrid_[j]);
+    double var = 0;
+    int n = 0;
+    for (const auto& g : spreadOf)
+      if (static_cast<int>(g.size()) == N) var += std::pow(g[j] - A.Mgrid_[j], 2), ++n;
+    c.measured_spread_mps2.push_back(n >= 2 ? std::sqrt(var / (n - 1)) : 0.0);
+    c.nominal_mps2.push_back(gNom[j]);
+    c.refitted_mps2.push_back(gFin[j]);
+  }
+
+  std::size_t L = SIZE_MAX;
+  for (const auto& r : rawBefore) L = std::min(L, r.size());
+  for (const auto& r : rawAfter) L = std::min(L, r.size());
+  if (L != SIZE_MAX && L >= 16 && A.fs_ > 0) {
+    const auto before = residualAmplitudeSpectrum(rawBefore, L), after = residualAmplitudeSpectrum(rawAfter, L);
+    const double df = A.fs_ / static_cast<double>(L);
+    const std::size_t nb = before.size();
+    // Peak-held on logarithmic steps: every bin where the steps are finer than
+    // the bins (the low crank orders), the largest of a step above.
+    const double ratio = std::pow(static_cast<double>(nb - 1), 1.0 / kSpectrumPoints);
+    for (std::size_t j = 1; j < nb;) {
+      const double upper = static_cast<double>(j) * df * ratio;
+      std::size_t best = j;
+      double b = 0, a = 0;
+      std::size_t k = j;
+      do {
+        b = std::max(b, before[k]);
+        a = std::max(a, after[k]);
+        if (before[k] * before[k] + after[k] * after[k] > before[best] * before[best] + after[best] * after[best]) best = k;
+        ++k;
+      } while (k < nb && static_cast<double>(k) * df < upper);
+      c.frequency_hz.push_back(static_cast<double>(best) * df);
+      c.spectrum_before_mps2.push_back(b);
+      c.spectrum_after_mps2.push_back(a);
+      j = k;
+    }
+  }
+
+  // The claimed effects that sit at one frequency, and what is left unexplained.
+  for (const auto& e : rep.effects) {
+    const auto num = [&](const char* k) { return e.patch.contains(k) && e.patch[k].is_number() ? e.patch[k].get<double>() : 0.0; };
+    MarkedLine l;
+    l.found = true;
+    if (e.id == "drive_speed_ripple") {
+      const double order = num("order");
+      l.frequency_hz = order * A.fcrank_;
+      l.label = "speed ripple, order " + fmtNum(order);
+    } else if (e.id == "sensor_resonance") {
+      l.frequency_hz = num("natural_frequency_hz");
+      l.label = "sensor resonance " + fmtNum(l.frequency_hz, 4) + " Hz";
+    } else if (e.id == "base_vibration") {
+      l.frequency_hz = num("frequency_hz");
+      l.label = "base vibration " + fmtNum(l.frequency_hz, 4) + " Hz";
+    }
+    if (l.frequency_hz > 0) c.lines.push_back(l);
+  }
+  for (const auto& u : rep.unexplained)
+    if (u.frequency_hz > 0) c.lines.push_back({u.frequency_hz, "unexplained " + fmtNum(u.frequency_hz, 4) + " Hz", false});
+  return c;
+}
 
 }  // namespace
 
@@ -1902,8 +2013,70 @@ ExplainReport explain(const json& studyDoc, int scheme, const std::vector<Measur
   rep.simulations = A.sims_;
   rep.notes.push_back("model-form floor from " + std::to_string(perts.size()) + " plausible variations of the uncertain parameters");
   for (const auto& b : belowFloor) rep.notes.push_back(b);
+  rep.curves = buildCurves(A, Tg, nominal, shift0, finalSim, finalShift, A.rawResidual(nominal, shift0), rawAfter, rep);
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rep;
+}
+
+namespace {
+
+// 6 significant digits: the stored pictures stay small (nlohmann writes the shortest form that reads back).
+double round6(double v) {
+  if (!std::isfinite(v) || v == 0.0) return std::isfinite(v) ? v : 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return std::strtod(buf, nullptr);
+}
+json roundedArray(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(round6(x));
+  return a;
+}
+std::vector<double> doublesOf(const json& j, const char* key) {
+  std::vector<double> out;
+  if (!j.is_object() || !j.contains(key) || !j[key].is_array()) return out;
+  for (const auto& x : j[key]) out.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+  return out;
+}
+
+}  // namespace
+
+json LoopClosureCurves::toJson() const {
+  json j;
+  j["angle_deg"] = roundedArray(angle_deg);
+  j["measured_mean_mps2"] = roundedArray(measured_mean_mps2);
+  j["measured_spread_mps2"] = roundedArray(measured_spread_mps2);
+  j["nominal_mps2"] = roundedArray(nominal_mps2);
+  j["refitted_mps2"] = roundedArray(refitted_mps2);
+  j["frequency_hz"] = roundedArray(frequency_hz);
+  j["spectrum_before_mps2"] = roundedArray(spectrum_before_mps2);
+  j["spectrum_after_mps2"] = roundedArray(spectrum_after_mps2);
+  j["lines"] = json::array();
+  for (const auto& l : lines) j["lines"].push_back({{"frequency_hz", round6(l.frequency_hz)}, {"label", l.label}, {"found", l.found}});
+  return j;
+}
+
+LoopClosureCurves LoopClosureCurves::fromJson(const json& j) {
+  LoopClosureCurves c;
+  if (!j.is_object()) return c;
+  c.angle_deg = doublesOf(j, "angle_deg");
+  c.measured_mean_mps2 = doublesOf(j, "measured_mean_mps2");
+  c.measured_spread_mps2 = doublesOf(j, "measured_spread_mps2");
+  c.nominal_mps2 = doublesOf(j, "nominal_mps2");
+  c.refitted_mps2 = doublesOf(j, "refitted_mps2");
+  c.frequency_hz = doublesOf(j, "frequency_hz");
+  c.spectrum_before_mps2 = doublesOf(j, "spectrum_before_mps2");
+  c.spectrum_after_mps2 = doublesOf(j, "spectrum_after_mps2");
+  if (j.contains("lines") && j["lines"].is_array())
+    for (const auto& l : j["lines"]) {
+      if (!l.is_object()) continue;
+      MarkedLine m;
+      m.frequency_hz = l.contains("frequency_hz") && l["frequency_hz"].is_number() ? l["frequency_hz"].get<double>() : 0.0;
+      m.label = l.contains("label") && l["label"].is_string() ? l["label"].get<std::string>() : std::string();
+      m.found = l.contains("found") && l["found"].is_boolean() && l["found"].get<bool>();
+      c.lines.push_back(std::move(m));
+    }
+  return c;
 }
 
 json ExplainReport::toJson() const {
@@ -1934,6 +2107,7 @@ json ExplainReport::toJson() const {
   j["simulations"] = simulations;
   j["wall_time_s"] = wall_time_s;
   j["notes"] = notes;
+  j["curves"] = curves.toJson();
   return j;
 }
 

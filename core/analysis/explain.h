@@ -24,7 +24,8 @@
 //     sample by sample is refined on every harmonic, phase included (phase lock);
 //  5. reports the error before and after, the chosen effects with parameters and
 //     uncertainty, the evidence, the runner-up candidates, and what no candidate
-//     explains.
+//     explains; and the curves behind those numbers (measured mean, nominal and
+//     refitted model over the crank cycle, the residual's spectrum before and after).
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,31 @@ struct CandidateScore {
   nlohmann::json parameters;
 };
 
+// The analysis as pictures (what the workbench's Loop closure tab and the report draw),
+// computed from what the analysis already holds: no engine run of its own.
+struct MarkedLine {
+  double frequency_hz = 0.0;
+  std::string label;
+  bool found = false;  // found: explained by a claimed effect; false: left unexplained
+};
+struct LoopClosureCurves {
+  // One crank cycle: points of the analysis' own crank-angle grid (every N/M-th,
+  // no interpolation, so an RMS over them estimates the grid's RMS without bias).
+  std::vector<double> angle_deg;
+  std::vector<double> measured_mean_mps2, measured_spread_mps2;  // grand mean over trials; trial-to-trial standard deviation
+  // The model before the fit and with the claimed effects (= nominal when none), as the
+  // analysis predicts the samples (the prediction whose residual gives rms_before/after).
+  std::vector<double> nominal_mps2, refitted_mps2;
+  // Amplitude spectrum of the residual (measured - model) of all samples (Hann window,
+  // power-averaged over trials; a sinusoid of amplitude A reads A), peak-held on a
+  // logarithmic frequency grid. "after" is the residual whose RMS is rms_after_mps2.
+  std::vector<double> frequency_hz, spectrum_before_mps2, spectrum_after_mps2;
+  std::vector<MarkedLine> lines;  // claimed effects' lines (found) and the unexplained ones
+  bool empty() const { return angle_deg.empty(); }
+  nlohmann::json toJson() const;  // numbers rounded to 6 significant digits (a picture, not a result)
+  static LoopClosureCurves fromJson(const nlohmann::json& j);  // tolerant: missing keys give empty vectors
+};
+
 struct ExplainReport {
   double rms_before_mps2 = 0, rms_after_mps2 = 0, noise_floor_mps2 = 0;
   double cycle_rms_before_mps2 = 0, cycle_rms_after_mps2 = 0, cycle_noise_floor_mps2 = 0, model_form_floor_mps2 = 0;
@@ -100,6 +126,7 @@ struct ExplainReport {
   int simulations = 0;
   double wall_time_s = 0.0;
   std::vector<std::string> notes;
+  LoopClosureCurves curves;  // written by toJson under "curves"
   nlohmann::json toJson() const;
   std::string summary() const;
 };

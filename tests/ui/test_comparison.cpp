@@ -5,6 +5,9 @@
 // Table-7 statistics copy as text and export to CSV; charts to PNG and SVG; a bad
 // file's error is shown as the importer gives it and nothing is stored; a saved
 // comparison and the view settings come back when the project is reopened.
+// What a project shows on open (ui/comparison_defaults: the experiment, its scheme's run
+// and the closed-form ideal; without an experiment the Scheme 2 / 3 pair); a curve
+// hidden from the legend no longer sets the value axis; the legend shows every name in full.
 #include <QApplication>
 #include <QAreaSeries>
 #include <QClipboard>
@@ -19,10 +22,12 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QTreeWidget>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "core/rssp/rssp_closed_form.h"
@@ -31,11 +36,13 @@
 #include "db/project_items.h"
 #include "image_checks.h"
 #include "ui/acceleration_chart.h"
+#include "ui/comparison_defaults.h"
 #include "ui/comparison_view.h"
 #include "ui/gl_format.h"
 #include "ui/import_dialog.h"
 #include "ui/main_window.h"
 #include "ui/project_session.h"
+#include "ui/project_tree_model.h"
 #include "ui/vtk_view.h"
 
 namespace {
@@ -62,14 +69,55 @@ QString writeTrial(const QString& dir, int trial) {
   return path;
 }
 
+// A curve over 0..360 degrees in steps of 0.5: a cos(2 theta) plus, if spike > 0, that
+// value at 330 degrees (Scheme 1's impacts, about ten times the others).
+jw::ui::AccelerationCurve testCurve(const QString& name, double amplitude_mps2, double spike_mps2 = 0.0) {
+  jw::ui::AccelerationCurve c;
+  c.name = name;
+  for (int i = 0; i <= 720; ++i) {
+    const double deg = 0.5 * i;
+    c.crankAngle_deg.push_back(deg);
+    c.accel_mps2.push_back(amplitude_mps2 * std::cos(2.0 * deg * std::numbers::pi / 180.0));
+  }
+  if (spike_mps2 > 0.0) c.accel_mps2[660] = spike_mps2;
+  return c;
+}
+
+QValueAxis* valueAxis(jw::ui::AccelerationChart& chart) {
+  const auto axes = chart.chart()->axes(Qt::Vertical);
+  return axes.isEmpty() ? nullptr : qobject_cast<QValueAxis*>(axes.front());
+}
+
+// Every legend entry: its curve's full name as text and tooltip, no "…", inside the
+// chart, and no two entries on top of each other.
+QString legendProblem(jw::ui::AccelerationChart& chart) {
+  const QRect inside = chart.viewport()->rect();
+  for (int i = 0; i < chart.legendEntryCount(); ++i) {
+    const QString name = chart.legendSeries(i) ? chart.legendSeries(i)->name() : QString();
+    if (name.isEmpty()) return QStringLiteral("entry %1 has no curve").arg(i);
+    if (chart.legendText(i) != name) return QStringLiteral("entry %1 reads \"%2\", not \"%3\"").arg(i).arg(chart.legendText(i), name);
+    if (chart.legendText(i).contains(QChar(0x2026))) return QStringLiteral("entry %1 is cut").arg(i);
+    if (!chart.legendToolTip(i).startsWith(name)) return QStringLiteral("entry %1's tooltip: %2").arg(i).arg(chart.legendToolTip(i));
+    const QRect r = chart.legendEntryRect(i);
+    if (r.isEmpty() || !inside.contains(r))
+      return QStringLiteral("entry %1 at %2,%3 %4x%5 is not inside the chart").arg(i).arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+    for (int j = 0; j < i; ++j)
+      if (chart.legendEntryRect(j).intersects(r)) return QStringLiteral("entries %1 and %2 overlap").arg(j).arg(i);
+  }
+  return {};
+}
+
 }  // namespace
 
 class TestComparison : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase();
+  void defaultRuleChecksTheExperimentsSchemeAndTheIdealReference();
+  void hiddenCurveDoesNotSetTheValueAxis();
   void importPreviewShowsChannelsAndUnits();
   void badFileShowsTheImporterErrorAndStoresNothing();
+  void projectWithoutExperimentOpensOnTheSchemeTwoThreePair();
   void comparisonShowsMeasuredBandSimulationsAndStatistics();
   void reopeningTheProjectRestoresComparisonAndView();
 
@@ -89,6 +137,116 @@ void TestComparison::initTestCase() {
   const qint64 study = jw::db::createDefaultProject(project_);
   auto p = jw::db::Project::open(project_);
   QCOMPARE(jw::db::simulateAllSchemes(*p, study).size(), size_t(4));
+}
+
+void TestComparison::defaultRuleChecksTheExperimentsSchemeAndTheIdealReference() {
+  using jw::ui::DefaultCandidate;
+  // Study 1 with a run of each scheme, a failed later Scheme 2 run, a Scheme 2 run of
+  // another study; one experiment, of Scheme 2.
+  jw::ui::DefaultCandidates items;
+  items.referenceStudyId = 1;
+  items.simulations = {{10, "0", 1, true}, {11, "1", 1, true}, {12, "2", 1, true},
+                       {13, "3", 1, true}, {14, "2", 1, false}, {15, "2", 2, true}};
+  items.experiments = {{20, "2", 0, true}};
+  jw::ui::ComparisonSelection s = jw::ui::defaultComparisonSelection(items);
+  // The experiment and its scheme's finished run of the reference study; Scheme 0 is not
+  // checked, so the reference drawn is core's closed form ("Ideal joints (closed form)").
+  QCOMPARE(s.experimentId, qint64(20));
+  QCOMPARE(s.simulationIds, std::vector<qint64>{12});
+  for (qint64 off : {10, 11, 13, 14, 15})
+    QVERIFY2(std::count(s.simulationIds.begin(), s.simulationIds.end(), off) == 0, qPrintable(QString::number(off)));
+
+  // The newest run of the scheme wins; the newest experiment is the one shown.
+  items.simulations.push_back({16, "2", 1, true});
+  items.experiments = {{21, "3", 0, true}, {22, "2", 0, true}};
+  s = jw::ui::defaultComparisonSelection(items);
+  QCOMPARE(s.experimentId, qint64(22));
+  QCOMPARE(s.simulationIds, std::vector<qint64>{16});
+  // An experiment of a scheme never run: it alone beside the ideal joints.
+  items.experiments = {{23, "1", 0, true}};
+  items.simulations = {{12, "2", 1, true}, {13, "3", 1, true}};
+  s = jw::ui::defaultComparisonSelection(items);
+  QCOMPARE(s.experimentId, qint64(23));
+  QVERIFY(s.simulationIds.empty());
+
+  // No experiment: the paper's pair, Scheme 2 and Scheme 3 (not 0 or 1).
+  items.simulations = {{10, "0", 1, true}, {11, "1", 1, true}, {12, "2", 1, true}, {13, "3", 1, true}};
+  items.experiments.clear();
+  s = jw::ui::defaultComparisonSelection(items);
+  QCOMPARE(s.experimentId, qint64(0));
+  QCOMPARE(s.simulationIds, (std::vector<qint64>{12, 13}));
+  // Without both of the pair: every scheme's latest run.
+  items.simulations = {{10, "0", 1, true}, {11, "1", 1, true}, {12, "2", 1, true}};
+  s = jw::ui::defaultComparisonSelection(items);
+  QCOMPARE(s.simulationIds, (std::vector<qint64>{10, 11, 12}));
+  // Nothing run: nothing checked (the closed form alone is drawn).
+  QVERIFY(jw::ui::defaultComparisonSelection({}).simulationIds.empty());
+}
+
+void TestComparison::hiddenCurveDoesNotSetTheValueAxis() {
+  jw::ui::AccelerationChart chart;
+  chart.resize(900, 560);
+  const auto ideal = testCurve("Ideal joints (closed form)", 2.0);
+  const auto scheme2 = testCurve("Scheme 2: 0.25 mm clearance (sim 3)", 3.0);
+  const auto scheme1 = testCurve("Scheme 1: 0.01 mm clearance (sim 2)", 2.5, 50.0);
+  const std::vector<std::pair<QString, jw::ui::AccelerationCurve>> curves = {
+      {"ideal", ideal}, {"scheme 2", scheme2}, {"scheme 1", scheme1}};
+  chart.setCurves(curves);
+  chart.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&chart));
+  QValueAxis* y = valueAxis(chart);
+  QVERIFY(y);
+  QVERIFY2(y->max() >= 50.0, qPrintable(QString::number(y->max())));  // all shown: the spike is inside
+  // The range of the curves that stay shown, from the data given (not from the chart).
+  double lo = 0.0, hi = 0.0;
+  for (const auto* c : {&ideal, &scheme2}) {
+    lo = std::min(lo, *std::min_element(c->accel_mps2.begin(), c->accel_mps2.end()));
+    hi = std::max(hi, *std::max_element(c->accel_mps2.begin(), c->accel_mps2.end()));
+  }
+  const double span = hi - lo;
+  const QImage before = chart.grab().toImage();
+
+  // A click on Scheme 1's legend entry hides it: the axis fits the other two, with a small margin.
+  int entry = -1;
+  for (int i = 0; i < chart.legendEntryCount(); ++i)
+    if (chart.legendSeries(i)->name() == scheme1.name) entry = i;
+  QVERIFY(entry >= 0);
+  QTest::mouseClick(chart.viewport(), Qt::LeftButton, Qt::NoModifier, chart.legendEntryRect(entry).center());
+  QVERIFY(!chart.legendSeries(entry)->isVisible());
+  QVERIFY(!chart.isKeyVisible("scheme 1"));
+  auto fitsVisible = [&] {
+    return y->max() >= hi && y->max() <= hi + 0.1 * span && y->min() <= lo && y->min() >= lo - 0.1 * span;
+  };
+  QVERIFY2(fitsVisible(), qPrintable(QString("axis %1..%2, shown data %3..%4").arg(y->min()).arg(y->max()).arg(lo).arg(hi)));
+  QCOMPARE(chart.legendEntryCount(), 3);  // the entry stays, one click from showing it again
+  QVERIFY(chart.legendToolTip(entry).startsWith(scheme1.name));
+  QTest::qWait(50);
+  const QImage hidden = chart.grab().toImage();
+  QVERIFY(hidden.save("screenshots/chart_hidden_curve.png"));
+  const auto st = jw::test::imageStats(hidden);
+  QVERIFY2(st.distinctColours > 30 && st.nonBackgroundFraction > 0.01, qPrintable(QString::number(st.distinctColours)));
+  const double changed = jw::test::changedFraction(before, hidden);
+  QVERIFY2(changed > 0.01, qPrintable(QString("only %1 of the pixels changed").arg(changed)));
+
+  // The same curves again (a refreshed comparison): it stays hidden; the readout leaves it out.
+  chart.setCurves(curves);
+  QVERIFY(fitsVisible());
+  chart.setCursorAngle(90.0);
+  QCOMPARE(chart.cursorReadout().size(), 1 + 2);
+  // Shown again, the spike sets the scale again.
+  QTest::mouseClick(chart.viewport(), Qt::LeftButton, Qt::NoModifier, chart.legendEntryRect(entry).center());
+  QVERIFY(chart.legendSeries(entry)->isVisible());
+  QVERIFY2(y->max() >= 50.0, qPrintable(QString::number(y->max())));
+  QVERIFY(chart.isKeyVisible("scheme 1"));
+
+  // Full names, also when the chart is too narrow for one row: several rows, names wrapped.
+  QString problem = legendProblem(chart);
+  QVERIFY2(problem.isEmpty(), qPrintable(problem));
+  chart.resize(300, 420);
+  QTest::qWait(50);
+  problem = legendProblem(chart);
+  QVERIFY2(problem.isEmpty(), qPrintable(problem));
+  QVERIFY(chart.legendEntryRect(0).bottom() < chart.legendEntryRect(2).top());  // one above the other
 }
 
 void TestComparison::importPreviewShowsChannelsAndUnits() {
@@ -131,6 +289,40 @@ void TestComparison::badFileShowsTheImporterErrorAndStoresNothing() {
   QCOMPARE(jw::db::listItems(w.session()->project(), jw::db::ItemKind::Experiment).size(), before);
 }
 
+void TestComparison::projectWithoutExperimentOpensOnTheSchemeTwoThreePair() {
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(project_, false));
+  // A copy of the project opens as a project never shown before (no view settings kept).
+  QString error;
+  QVERIFY2(w.saveProjectAs(dir_.filePath("pair.jwdb"), &error), qPrintable(error));
+  QVERIFY(w.waitForComparison());
+  std::map<QString, qint64> runOf;  // scheme -> its run
+  for (const auto& s : jw::db::listItems(w.session()->project(), jw::db::ItemKind::Simulation))
+    runOf[jw::db::loadSimulation(w.session()->project(), s.id).scheme_key] = s.id;
+  QCOMPARE(runOf.size(), size_t(4));
+  QCOMPARE(w.selection().experimentId, qint64(0));
+  QCOMPARE(w.selection().simulationIds, (std::vector<qint64>{runOf["2"], runOf["3"]}));
+  // The tree: those two checked, Schemes 0 and 1 unchecked but one click away.
+  QAbstractItemModel* m = w.projectTree()->model();
+  int checkable = 0;
+  for (int g = 0; g < m->rowCount(); ++g)
+    for (int r = 0; r < m->rowCount(m->index(g, 0)); ++r) {
+      const QModelIndex it = m->index(r, 0, m->index(g, 0));
+      if (it.data(jw::ui::ProjectTreeModel::KindRole).toInt() != jw::ui::ProjectTreeModel::SimulationKind) continue;
+      ++checkable;
+      const qint64 id = it.data(jw::ui::ProjectTreeModel::IdRole).toLongLong();
+      const bool on = id == runOf["2"] || id == runOf["3"];
+      QCOMPARE(it.data(Qt::CheckStateRole).toInt(), int(on ? Qt::Checked : Qt::Unchecked));
+    }
+  QCOMPARE(checkable, 4);
+  // The chart: the closed-form ideal (dashed, first), Schemes 2 and 3.
+  jw::ui::AccelerationChart* a = w.accelerationChart();
+  QCOMPARE(a->curveCount(), 3);
+  QCOMPARE(a->curve(0)->name(), QStringLiteral("Ideal joints (closed form)"));
+  QCOMPARE(a->curve(0)->pen().style(), Qt::DashLine);
+}
+
 void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   jw::ui::MainWindow w;
   w.setAutoRunNewProjects(false);
@@ -140,6 +332,13 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
   QVERIFY2(w.importFiles(trials_, &error), qPrintable(error));
   QVERIFY(w.waitForComparison());
   QVERIFY(w.selection().experimentId > 0);
+  // Every scheme beside the rig (a project opens on fewer): the four runs checked.
+  jw::ui::ComparisonSelection all = w.selection();
+  all.simulationIds.clear();
+  for (const auto& s : jw::db::listItems(w.session()->project(), jw::db::ItemKind::Simulation))
+    all.simulationIds.push_back(s.id);
+  w.setSelection(all);
+  QVERIFY(w.waitForComparison());
   QCOMPARE(w.selection().simulationIds.size(), size_t(4));
   w.resize(1600, 980);
   QSignalSpy painted(w.shellView(), &jw::ui::VtkView::frameSwapped);
@@ -160,6 +359,10 @@ void TestComparison::comparisonShowsMeasuredBandSimulationsAndStatistics() {
     if (a->curve(i)->name().startsWith("Measured")) measured = a->curve(i);
   QVERIFY(measured);
   QCOMPARE(measured->pen().color(), jw::ui::schemeColour("2", true));  // one colour per scheme, measured darker
+  // The legend: one entry per curve (the band goes with its mean), every name in full.
+  QCOMPARE(a->legendEntryCount(), 5);
+  const QString problem = legendProblem(*a);
+  QVERIFY2(problem.isEmpty(), qPrintable(problem));
 
   // The cursor reads out every curve at its angle.
   a->setCursorAngle(180.0);

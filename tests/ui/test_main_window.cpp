@@ -1,28 +1,37 @@
 // The main window shows a project: tree, acceleration chart and 3D shell view all draw
 // something real (not blank, not transparent); dragging rotates the 3D view; Save As
-// writes a complete SQLite copy; Open Recent keeps the last 8 projects.
+// writes a complete SQLite copy; Open Recent keeps the last 8 projects. The demo project
+// opens on its newest experiment, that scheme's run and the closed-form ideal, scaled to
+// them; Scheme 1 is one tree click away, and a legend click hides it again.
 #include <QApplication>
 #include <QChart>
 #include <QLineSeries>
 #include <QSignalSpy>
 
+#include <map>
 #include <numbers>
 #include <QDir>
 #include <QFile>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTreeView>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "core/rssp/rssp_closed_form.h"
+#include "db/default_project.h"
+#include "db/demo_experiment.h"
+#include "db/project_items.h"
 #include "image_checks.h"
 #include "ui/acceleration_chart.h"
+#include "ui/comparison_view.h"
 #include "ui/gl_format.h"
 #include "ui/main_window.h"
 #include "ui/project_session.h"
+#include "ui/project_tree_model.h"
 #include "ui/recent_projects.h"
 #include "ui/vtk_view.h"
 
@@ -31,6 +40,7 @@ class TestMainWindow : public QObject {
  private slots:
   void initTestCase();
   void showsTreeChartAnd3DView();
+  void demoProjectOpensOnItsExperimentsScheme();
   void mouseDragOn3DViewRotatesCamera();
   void saveAsWritesCompleteSqliteCopy();
   void openingAFileThatIsNotAProjectKeepsTheCurrentOne();
@@ -39,6 +49,31 @@ class TestMainWindow : public QObject {
  private:
   QTemporaryDir dir_;
   // Shows the window and waits until the 3D view has put a frame on screen.
+  // The value range the chart's shown sources span over 0-360 degrees (the measured mean
+  // with its band), from the comparison's data (not from the chart); `only` > 0: that source alone.
+  static std::pair<double, double> sourceRange(const jw::ui::ComparisonData& d, qint64 only = 0) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& s : d.sources) {
+      if (only > 0 && (s.kind != "simulation" || s.id != only)) continue;
+      for (size_t i = 0; i < s.accel_mps2.size() && i < s.angle_deg.size(); ++i) {
+        if (s.angle_deg[i] < 0.0 || s.angle_deg[i] > 360.0) continue;
+        const double band = i < s.accelSpread_mps2.size() ? s.accelSpread_mps2[i] : 0.0;
+        lo = std::min(lo, s.accel_mps2[i] - band);
+        hi = std::max(hi, s.accel_mps2[i] + band);
+      }
+    }
+    return {lo, hi};
+  }
+  static QModelIndex treeItem(QAbstractItemModel* m, int kind, qint64 id) {
+    for (int g = 0; g < m->rowCount(); ++g)
+      for (int r = 0; r < m->rowCount(m->index(g, 0)); ++r) {
+        const QModelIndex it = m->index(r, 0, m->index(g, 0));
+        if (it.data(jw::ui::ProjectTreeModel::KindRole).toInt() == kind &&
+            it.data(jw::ui::ProjectTreeModel::IdRole).toLongLong() == id)
+          return it;
+      }
+    return {};
+  }
   static bool showAndWait(jw::ui::MainWindow& w) {
     QSignalSpy painted(w.shellView(), &jw::ui::VtkView::frameSwapped);
     w.show();
@@ -108,10 +143,106 @@ void TestMainWindow::showsTreeChartAnd3DView() {
   QVERIFY2(ws.distinctColours > 200, qPrintable(QString("3D in window grab: %1 colours").arg(ws.distinctColours)));
 }
 
-void TestMainWindow::mouseDragOn3DViewRotatesCamera() {
+void TestMainWindow::demoProjectOpensOnItsExperimentsScheme() {
+  // As `jointwear-cli demo-project` writes it: four runs, three synthetic experiments (schemes 1-3).
+  const QString path = dir_.filePath("demo.jwdb");
+  const jw::db::DemoProject demo = jw::db::createDemoProject(path);
+  QCOMPARE(demo.simulation_ids.size(), size_t(4));
+  QVERIFY(!demo.experiment_ids.empty());
   jw::ui::MainWindow w;
   w.setAutoRunNewProjects(false);
-  QVERIFY(w.openProject(dir_.filePath("drag.jwdb"), true));
+  QString error;
+  QVERIFY2(w.openProject(path, false, &error), qPrintable(error));
+  QVERIFY(w.waitForComparison());
+  QVERIFY(showAndWait(w));
+
+  // The newest experiment, the run of its scheme, nothing else.
+  jw::db::Project& p = w.session()->project();
+  const qint64 experiment = demo.experiment_ids.back();
+  const QString scheme = jw::db::loadExperiment(p, experiment).scheme;
+  std::map<QString, qint64> runOf;
+  for (qint64 id : demo.simulation_ids) runOf[jw::db::loadSimulation(p, id).scheme_key] = id;
+  QVERIFY(runOf.count(scheme) && runOf.count("1"));
+  QCOMPARE(w.selection().experimentId, experiment);
+  QCOMPARE(w.selection().simulationIds, std::vector<qint64>{runOf[scheme]});
+  QAbstractItemModel* m = w.projectTree()->model();
+  for (qint64 id : demo.simulation_ids) {
+    const QModelIndex it = treeItem(m, jw::ui::ProjectTreeModel::SimulationKind, id);
+    QVERIFY(it.isValid());
+    QCOMPARE(it.data(Qt::CheckStateRole).toInt(), int(id == runOf[scheme] ? Qt::Checked : Qt::Unchecked));
+  }
+  for (qint64 id : demo.experiment_ids)
+    QCOMPARE(treeItem(m, jw::ui::ProjectTreeModel::ExperimentKind, id).data(Qt::CheckStateRole).toInt(),
+             int(id == experiment ? Qt::Checked : Qt::Unchecked));
+
+  // The chart: the closed-form ideal, the measured mean, the scheme's run; every name in full.
+  jw::ui::AccelerationChart* a = w.accelerationChart();
+  QCOMPARE(a->curveCount(), 3);
+  QCOMPARE(a->curve(0)->name(), QStringLiteral("Ideal joints (closed form)"));
+  QCOMPARE(a->legendEntryCount(), 3);
+  for (int i = 0; i < a->legendEntryCount(); ++i) {
+    const QString name = a->legendSeries(i)->name();
+    QCOMPARE(a->legendText(i), name);
+    QVERIFY2(!a->legendText(i).contains(QChar(0x2026)), qPrintable(a->legendText(i)));
+    QVERIFY(a->legendToolTip(i).startsWith(name));
+    QVERIFY2(a->viewport()->rect().contains(a->legendEntryRect(i)), qPrintable(name));
+    for (int j = 0; j < i; ++j) QVERIFY(!a->legendEntryRect(j).intersects(a->legendEntryRect(i)));
+  }
+  // Scaled to what is shown, with a small margin.
+  auto* y = qobject_cast<QValueAxis*>(a->chart()->axes(Qt::Vertical).front());
+  QVERIFY(y);
+  const auto [lo, hi] = sourceRange(w.comparisonView()->data());
+  const double span = hi - lo;
+  auto scaledToShown = [&] { return y->max() >= hi && y->max() <= hi + 0.1 * span && y->min() <= lo && y->min() >= lo - 0.1 * span; };
+  QVERIFY2(scaledToShown(), qPrintable(QString("axis %1..%2, shown %3..%4").arg(y->min()).arg(y->max()).arg(lo).arg(hi)));
+
+  QTest::qWait(150);
+  const QImage whole = w.grab().toImage();
+  QVERIFY(whole.save("screenshots/demo_project_open.png"));
+  const QImage chart = a->grab().toImage();
+  const auto cs = jw::test::imageStats(chart);
+  QVERIFY2(cs.distinctColours > 30 && cs.nonBackgroundFraction > 0.01,
+           qPrintable(QString("chart: %1 colours, non-bg %2").arg(cs.distinctColours).arg(cs.nonBackgroundFraction)));
+  // The legend draws (text and line samples, not a blank strip), each entry its own pixels.
+  QRect legend;
+  for (int i = 0; i < a->legendEntryCount(); ++i) legend |= a->legendEntryRect(i);
+  QVERIFY(jw::test::imageStats(chart.copy(legend)).distinctColours > 8);
+  QVERIFY(chart.copy(a->legendEntryRect(0)) != chart.copy(a->legendEntryRect(1)));
+
+  // Scheme 1, one tree click away: shown, its impacts set the scale ...
+  const qint64 scheme1 = runOf["1"];
+  QVERIFY(m->setData(treeItem(m, jw::ui::ProjectTreeModel::SimulationKind, scheme1), int(Qt::Checked), Qt::CheckStateRole));
+  QVERIFY(w.waitForComparison());
+  QCOMPARE(a->curveCount(), 4);
+  const double impacts = sourceRange(w.comparisonView()->data(), scheme1).second;
+  QVERIFY2(impacts > hi, qPrintable(QString("Scheme 1 up to %1, the others %2").arg(impacts).arg(hi)));
+  QVERIFY2(y->max() >= impacts, qPrintable(QString("axis max %1, Scheme 1 up to %2").arg(y->max()).arg(impacts)));
+  // ... and a click on its legend entry hides it: the scale of the others comes back.
+  int entry = -1;
+  for (int i = 0; i < a->legendEntryCount(); ++i)
+    if (a->legendSeries(i)->name().contains(QStringLiteral("(sim %1)").arg(scheme1))) entry = i;
+  QVERIFY(entry >= 0);
+  QTest::mouseClick(a->viewport(), Qt::LeftButton, Qt::NoModifier, a->legendEntryRect(entry).center());
+  QVERIFY(!a->legendSeries(entry)->isVisible());
+  QVERIFY2(scaledToShown(), qPrintable(QString("axis %1..%2, shown %3..%4").arg(y->min()).arg(y->max()).arg(lo).arg(hi)));
+}
+
+void TestMainWindow::mouseDragOn3DViewRotatesCamera() {
+  // A shell with a wear map to look at (the view shows no shell without one): a short
+  // Scheme 2 run with a 0.02 h wear prediction.
+  {
+    const qint64 study = jw::db::createDefaultProject(dir_.filePath("drag.jwdb"));
+    auto p = jw::db::Project::open(dir_.filePath("drag.jwdb"));
+    jw::db::RunOverrides o;
+    o.cycles = 1;
+    o.settling_cycles = 1;
+    o.wear_hours = 0.02;
+    QVERIFY(jw::db::executeSimulation(*p, jw::db::queueScheme(*p, study, QStringLiteral("2"), o)).status ==
+            jw::db::SimulationStatus::Done);
+  }
+  jw::ui::MainWindow w;
+  w.setAutoRunNewProjects(false);
+  QVERIFY(w.openProject(dir_.filePath("drag.jwdb"), false));
   QVERIFY(showAndWait(w));
   jw::ui::VtkView* v = w.shellView();
   const QImage before = v->grabFramebuffer();

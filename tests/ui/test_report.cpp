@@ -1,12 +1,17 @@
 // Reports from a project built here: a synthetic rig experiment (two trials and
 // a quadrant wear measurement, imported through the import API), simulations
 // run by the engine and stored (one with a wear map), and comparisons stored
-// with comparison_store. Checks the PDF (pages, page size, text, embedded
-// fonts, vector charts: the only raster image is the wear map), the CSV numbers
-// against the database, the HTML's inlined images, that an unwritable path or
-// a cancel leaves no file at all, and the CLI without a display. The PDF pages
-// are rendered into build/tests/screenshots/report-*.png to look at.
+// with comparison_store. Checks page 1 (the summary: its numbers are the stored
+// comparison's, recomputed here by hand), the verdict sentence, the PDF (pages,
+// page size, text, embedded fonts, vector charts: the only raster image is the
+// wear figure), that the body's parameter table holds only what differs, that
+// the HTML has the PDF's sections in the PDF's order, the CSV numbers against
+// the database, that an unwritable path or a cancel leaves no file at all, and
+// the CLI without a display. Runs on Qt's offscreen platform with no X display
+// (tests/CMakeLists.txt). The PDF pages are rendered into
+// build/tests/screenshots/report-*.png to look at.
 #include <QApplication>
+#include <QDate>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -24,6 +29,7 @@
 #include <numbers>
 #include <set>
 
+#include "core/analysis/explain.h"
 #include "core/sim/driven_run.h"
 #include "core/sim/result_channels.h"
 #include "core/study/study.h"
@@ -37,7 +43,7 @@
 #include "ui/comparison_data.h"
 #include "ui/report/report.h"
 #include "ui/report/report_data.h"
-#include "ui/report/wear_render.h"
+#include "ui/report/report_summary.h"
 
 using namespace jw;
 
@@ -94,7 +100,33 @@ QString runTool(const QString& tool, const QStringList& args, int* exitCode = nu
   p.start(tool, args);
   if (!p.waitForFinished(60000)) return {};
   if (exitCode) *exitCode = p.exitCode();
-  return QString::fromUtf8(p.readAllStandardOutput());
+  // pdftotext keeps the font's ligatures ("Key \uFB01gures"): undo them so words compare as typed.
+  return QString::fromUtf8(p.readAllStandardOutput())
+      .replace(QChar(0xFB00), QLatin1String("ff"))
+      .replace(QChar(0xFB01), QLatin1String("fi"))
+      .replace(QChar(0xFB02), QLatin1String("fl"))
+      .replace(QChar(0xFB03), QLatin1String("ffi"))
+      .replace(QChar(0xFB04), QLatin1String("ffl"));
+}
+
+// pdftotext's words with every run of white space as one space (table cells and wrapped lines alike).
+QString flat(const QString& text) { return text.simplified(); }
+
+// The text of <h2> headings of an HTML document, in order (entities of the few characters esc() writes undone).
+QStringList htmlHeadings(const QString& html) {
+  QStringList out;
+  const QRegularExpression re(QStringLiteral("<h2[^>]*>(.*?)</h2>"));
+  for (auto it = re.globalMatch(html); it.hasNext();)
+    out << it.next().captured(1).replace("&quot;", "\"").replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&");
+  return out;
+}
+
+// The HTML between the heading with id `anchor` and the next <h2>.
+QString htmlSection(const QString& html, const QString& anchor) {
+  const qsizetype from = html.indexOf(QStringLiteral("id=\"%1\"").arg(anchor));
+  if (from < 0) return {};
+  const qsizetype to = html.indexOf(QStringLiteral("<h2"), from);
+  return html.mid(from, to < 0 ? -1 : to - from);
 }
 
 std::vector<QStringList> readCsv(const QString& path) {
@@ -112,7 +144,12 @@ class TestReport : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase();
+  void verdictSentenceFromTheFigures();
+  void parameterTableKeepsOnlyWhatDiffers();
   void pdfHasTheExpectedPagesTextFontsAndVectorCharts();
+  void summaryPageCarriesTheStoredNumbers();
+  void bodyShowsOnlyTheDifferingParameter();
+  void htmlHasThePdfSectionsInOrder();
   void letterPagesAreLetterSized();
   void csvNumbersEqualTheDatabase();
   void htmlIsSelfContained();
@@ -127,6 +164,8 @@ class TestReport : public QObject {
   std::unique_ptr<db::Project> project_;
   qint64 experiment_ = 0, sim0_ = 0, sim2_ = 0, sim3_ = 0;
   qint64 full_ = 0, bare_ = 0;  // comparisons: with stats + loop closure, and with "{}"
+  qint64 pair_ = 0;              // two runs of one study differing only in the slider's mass
+  QByteArray pairStudyA_, pairStudyB_;
   QString out(const QString& name) const { return dir_.filePath(name); }
 };
 
@@ -177,6 +216,25 @@ void TestReport::initTestCase() {
     rows.append(statsJson(signal::computeCurveStatistics(cyc.accel_mps2, &ideal), db::loadSimulation(p, id).scheme_key,
                           QStringLiteral("simulation %1").arg(id)));
   }
+  // Before/after curves as the analysis stores them (core's LoopClosureCurves::toJson): a residual
+  // at 7 crank harmonics the fit removes.
+  analysis::LoopClosureCurves curves;
+  for (int k = 0; k < 360; k += 2) {
+    const double th = k * std::numbers::pi / 180.0;
+    curves.angle_deg.push_back(k);
+    curves.nominal_mps2.push_back(std::cos(th));
+    curves.measured_mean_mps2.push_back(std::cos(th) + 0.3 * std::sin(7 * th));
+    curves.measured_spread_mps2.push_back(0.05);
+    curves.refitted_mps2.push_back(std::cos(th) + 0.28 * std::sin(7 * th));
+  }
+  for (int k = 1; k <= 60; ++k) {
+    curves.frequency_hz.push_back(0.5 * k);
+    curves.spectrum_before_mps2.push_back(k == 14 ? 0.3 : 0.01);
+    curves.spectrum_after_mps2.push_back(k == 14 ? 0.02 : 0.01);
+  }
+  curves.lines.push_back({7.0, "guide friction", true});
+  curves.lines.push_back({23.5, "tone at 23.5 Hz", false});
+  const QJsonObject curvesJson = QJsonDocument::fromJson(QByteArray::fromStdString(curves.toJson().dump())).object();
   const QJsonObject loop{{"rms_before_mps2", 0.52},
                          {"rms_after_mps2", 0.21},
                          {"noise_floor_mps2", 0.18},
@@ -186,17 +244,113 @@ void TestReport::initTestCase() {
                          {"effects", QJsonArray{QJsonObject{{"id", "guide_friction"}, {"variant", "coulomb"},
                                                             {"explained_fraction", 0.71}, {"delta_chi2", 540.0},
                                                             {"delta_bic", 520.0}, {"p_value", 1e-12}}}},
+                         {"unexplained", QJsonArray{QJsonObject{{"description", "a tone at 23.5 Hz (0.04 m/s^2)"},
+                                                                {"frequency_hz", 23.5}, {"amplitude_mps2", 0.04}}}},
                          {"candidates", QJsonArray{QJsonObject{{"id", "sensor_resonance"}, {"variant", "single"},
                                                                {"score", -3.2}, {"delta_chi2", 4.1}, {"p_value", 0.2},
-                                                               {"significant", false}}}}};
+                                                               {"significant", false}}}},
+                         {"input", QJsonObject{{"scheme", "2"}, {"simulation_id", sim2_}, {"experiment_id", experiment_}}},
+                         {"curves", curvesJson}};
   const QJsonObject doc{{"rows", rows}, {"table_text", "..."}, {"loop_closure", loop}};
   full_ = db::addComparison(p, QStringLiteral("Scheme 2 rig vs simulations"), experiment_, {sim0_, sim2_, sim3_},
                             QJsonDocument(doc).toJson(QJsonDocument::Compact));
   bare_ = db::addComparison(p, QStringLiteral("simulations only"), 0, {sim0_, sim3_}, "{}");
+
+  // Two runs of the ideal-joint scheme whose studies differ in one field: the slider's mass, 2 -> 2.5 kg.
+  pairStudyA_ = db::loadSimulation(p, sim0_).study_json;
+  QJsonObject st = QJsonDocument::fromJson(pairStudyA_).object();
+  QJsonObject bodies = st["bodies"].toObject(), slider = bodies["slider"].toObject();
+  QCOMPARE(slider["mass_kg"].toDouble(), 2.0);
+  slider["mass_kg"] = 2.5;
+  bodies["slider"] = slider;
+  st["bodies"] = bodies;
+  pairStudyB_ = QJsonDocument(st).toJson(QJsonDocument::Compact);
+  std::vector<qint64> pair;
+  for (const QByteArray& json : {pairStudyA_, pairStudyB_}) {
+    db::SimulationRequest req;
+    req.study_id = study;
+    req.scheme_key = QStringLiteral("0");
+    req.name = QStringLiteral("Scheme 0, slider mass from the study");
+    req.study_json = json.toStdString();
+    req.engine_version = QStringLiteral("test");
+    req.solver_settings_json = quick.toJson();
+    pair.push_back(db::queueSimulation(p, req));
+    QVERIFY(db::executeSimulation(p, pair.back()).status == db::SimulationStatus::Done);
+  }
+  pair_ = db::addComparison(p, QStringLiteral("slider mass"), 0, pair, "{}");
+}
+
+// The verdict from figures given by hand: each clause and its numbers.
+void TestReport::verdictSentenceFromTheFigures() {
+  report::ReportSummary s;
+  QCOMPARE(report::verdictSentence(s), QStringLiteral("The comparison holds no result to judge."));
+
+  s.measured = true;
+  s.measuredScheme = "2";
+  report::SummaryLoopClosure l;
+  l.schemeKey = "2";
+  l.rmsBefore_mps2 = 0.9;
+  l.rmsAfter_mps2 = 0.26;
+  l.noiseFloor_mps2 = 0.2;  // 0.26 / 0.2 = 1.3 noise floors
+  l.effects.push_back({"drive_speed_ripple", "", 0.8});
+  s.loopClosure = l;
+  report::SummaryChange c;
+  c.coating = true;
+  c.sourceKind = "simulation";
+  c.msd_percent = -57.5;
+  c.paperMsd_percent = -57.89;
+  s.changes.push_back(c);
+  QCOMPARE(report::verdictSentence(s),
+           QStringLiteral("Scheme 2 simulation matches the rig within 1.3 x the noise floor after adding a drive speed "
+                          "ripple; the coating cuts the simulated MSD by 57.5 % (paper 57.89 %)."));
+
+  // Two effects, still 2.5 noise floors away; a measured coating change without the paper's figure; wear.
+  s.loopClosure->rmsAfter_mps2 = 0.5;
+  s.loopClosure->effects.push_back({"guide_friction", "coulomb", 0.1});
+  s.changes.front().sourceKind = "experiment";
+  s.changes.front().msd_percent = 12.26;
+  s.changes.front().paperMsd_percent = NAN;
+  s.wear.push_back({"sim 4 (scheme 3)", "3", 9e-6, {}});
+  s.wear.push_back({"sim 3 (scheme 2)", "2", 5e-6, {}});
+  s.measuredMax_m = 7.3e-6;
+  QCOMPARE(report::verdictSentence(s),
+           QStringLiteral("Scheme 2 simulation is still 2.5 x the noise floor from the rig after adding a drive speed "
+                          "ripple and guide friction; the coating raises the measured MSD by 12.3 %; the predicted "
+                          "maximum wear depth (scheme 2) is 5 µm against 7.3 µm measured."));
+
+  // No loop closure: the residual of the measured scheme's simulation, not the smallest one.
+  s.loopClosure.reset();
+  s.changes.clear();
+  s.wear.clear();
+  s.residuals = {{"sim 1 (scheme 0)", "0", 0.1}, {"sim 3 (scheme 2)", "2", 0.42}, {"sim 4 (scheme 3)", "3", 0.3}};
+  QCOMPARE(report::verdictSentence(s), QStringLiteral("Scheme 2 simulation differs from the rig by 0.42 m/s² RMS."));
+  s.measuredScheme = "1";  // no simulation of it: the closest
+  QCOMPARE(report::verdictSentence(s), QStringLiteral("Scheme 0 simulation differs from the rig by 0.1 m/s² RMS."));
+  QCOMPARE(report::effectInWords("sensor_resonance"), QStringLiteral("a sensor resonance"));
+  QCOMPARE(report::effectInWords("new_effect"), QStringLiteral("new effect"));
+}
+
+// Two studies that differ in exactly one field give exactly that row.
+void TestReport::parameterTableKeepsOnlyWhatDiffers() {
+  const auto a = report::flattenStudy(pairStudyA_), b = report::flattenStudy(pairStudyB_);
+  QVERIFY(a.size() > 20);
+  const auto rows = report::parameterTable({a, b}, true);
+  QCOMPARE(rows.size(), std::size_t(1));
+  QCOMPARE(rows[0].path, QStringLiteral("bodies.slider.mass_kg"));
+  QCOMPARE(rows[0].unit, QStringLiteral("kg"));
+  QCOMPARE(rows[0].values, (std::vector<QString>{"2", "2.5"}));
+  QVERIFY(rows[0].differs);
+  const auto all = report::parameterTable({a, b}, false);
+  QCOMPARE(all.size(), a.size());
+  QCOMPARE(std::count_if(all.begin(), all.end(), [](const report::ParameterRow& r) { return r.differs; }), 1);
+  // A parameter only one study has differs from the empty value of the other.
+  const auto withExtra = report::parameterTable({a, {{"extra.depth_m", "m", "1"}}}, true);
+  QVERIFY(std::any_of(withExtra.begin(), withExtra.end(), [](const report::ParameterRow& r) {
+    return r.path == "extra.depth_m" && r.values == std::vector<QString>{"", "1"};
+  }));
 }
 
 void TestReport::pdfHasTheExpectedPagesTextFontsAndVectorCharts() {
-  QVERIFY2(report::wearRenderingUnavailable().isEmpty(), "the ui tests run under Xvfb");
   report::ReportOptions o;
   o.pdfPath = out("report.pdf");
   o.htmlPath = out("report.html");
@@ -226,22 +380,29 @@ void TestReport::pdfHasTheExpectedPagesTextFontsAndVectorCharts() {
   QCOMPARE(shots.size(), pages);
   for (const QString& s : shots) {
     const auto st = test::imageStats(QImage("screenshots/" + s));
-    QVERIFY2(st.nonBackgroundFraction > 0.01, qPrintable(s));
+    QVERIFY2(st.nonBackgroundFraction > 0.01 && st.distinctColours > 2, qPrintable(s));
   }
+  // The summary page is not the figures' page.
+  QVERIFY(test::changedFraction(QImage("screenshots/" + shots[0]), QImage("screenshots/" + shots[1])) > 0.05);
 
   const QString text = runTool("pdftotext", {"-layout", o.pdfPath, "-"});
   for (const QString& s :
        {QStringLiteral("JointWear report: Scheme 2 rig vs simulations"), QStringLiteral("report test.jwdb"),
-        QStringLiteral("Simulations: engine and solver settings"), QStringLiteral("Study parameters used"),
-        QStringLiteral("joints.C.radial_clearance_m"), QStringLiteral("Pa"), QStringLiteral("Measured data"),
-        QStringLiteral("rig_trial1.csv"), QStringLiteral("rig_trial2.csv"), QStringLiteral("Trimming and averaging"),
+        QStringLiteral("What was compared"), QStringLiteral("Key figures"),
+        QStringLiteral("Simulations: engine and solver settings"), QStringLiteral("Parameters that differ"),
+        QStringLiteral("Appendix A. Study parameters"), QStringLiteral("joints.C.radial_clearance_m"),
+        QStringLiteral("Pa"), QStringLiteral("Measured data"), QStringLiteral("rig_trial1.csv"),
+        QStringLiteral("rig_trial2.csv"), QStringLiteral("Trimming and averaging"),
         QStringLiteral("Slider acceleration over one crank cycle"), QStringLiteral("crank angle [deg]"),
         QStringLiteral("Acceleration statistics (Table 7)"), QStringLiteral("change,"), QStringLiteral("coating:"),
-        QStringLiteral("57.89"),
-        QStringLiteral("Maximum wear depth per quadrant"), QStringLiteral("7.3"), QStringLiteral("Loop closure"),
-        QStringLiteral("guide_friction"), QStringLiteral("sensor_resonance"), QStringLiteral("page 1 of"),
-        QStringLiteral("no wear map")})
+        QStringLiteral("57.89"), QStringLiteral("Maximum wear depth per quadrant"), QStringLiteral("7.3"),
+        QStringLiteral("Loop closure"), QStringLiteral("guide_friction"), QStringLiteral("sensor_resonance"),
+        QStringLiteral("page 1 of"), QStringLiteral("no wear map")})
     QVERIFY2(text.contains(s), qPrintable("PDF text lacks: " + s));
+  // Figures: acceleration, residual, the loop closure's three, the wear maps; the display fallback is gone.
+  for (int f = 1; f <= 6; ++f) QVERIFY2(text.contains(QStringLiteral("Figure %1.").arg(f)), qPrintable(QString::number(f)));
+  QVERIFY(!text.contains("Figure 7."));
+  QVERIFY(!text.contains("needs a display"));
   // Page footers count every page.
   QCOMPARE(text.count(QRegularExpression(QStringLiteral("page \\d+ of %1").arg(pages))), pages);
 
@@ -250,11 +411,131 @@ void TestReport::pdfHasTheExpectedPagesTextFontsAndVectorCharts() {
   const QStringList fontLines = fonts.split('\n', Qt::SkipEmptyParts).mid(2);
   QVERIFY(!fontLines.isEmpty());
   for (const QString& l : fontLines) QVERIFY2(l.contains(QRegularExpression("\\byes\\s+(yes|no)\\s+(yes|no)\\s+\\d+")), qPrintable(fonts));
-  // Charts are vector: the one raster image in the PDF is the wear map.
+  // Charts are vector: the one raster image in the PDF is the wear figure (shells side by side).
   const QString images = runTool("pdfimages", {"-list", o.pdfPath});
   const int imageCount = images.split('\n', Qt::SkipEmptyParts).size() - 2;
   QCOMPARE(imageCount, 1);
+}
 
+// Page 1: what was compared and the key figures, each the stored comparison's (recomputed here from the
+// stored rows, the comparison's curves and the stored loop-closure block), and the verdict.
+void TestReport::summaryPageCarriesTheStoredNumbers() {
+  const QString pdf = out("report.pdf");
+  if (!QFile::exists(pdf)) QSKIP("needs the PDF test's report");
+  int code = -1;
+  // -layout: a table row stays on one line (cells left to right), wrapped text joins up again in flat().
+  const QString page1 = flat(runTool("pdftotext", {"-layout", "-f", "1", "-l", "1", pdf, "-"}, &code));
+  QCOMPARE(code, 0);
+  QVERIFY2(page1.contains("What was compared") && page1.contains("Key figures"), qPrintable(page1));
+  QVERIFY2(!page1.contains("Figure 1.") && !page1.contains("Appendix"), qPrintable(page1));  // a summary, not the body
+
+  // What was compared: the rig's study, the runs, the experiment with its trials, the dates.
+  QVERIFY(page1.contains("RSSP reference platform"));
+  for (qint64 id : {sim0_, sim2_, sim3_})
+    QVERIFY2(page1.contains(QStringLiteral("sim %1: %2").arg(id).arg(db::loadSimulation(*project_, id).name)), qPrintable(page1));
+  QVERIFY(page1.contains("rig_trial1.csv") && page1.contains("rig_trial2.csv") && page1.contains("Trials (2)"));
+  QSqlQuery q(project_->db());
+  q.prepare("SELECT created_at, statistics_json FROM comparisons WHERE id = ?");
+  q.addBindValue(full_);
+  QVERIFY(q.exec() && q.next());
+  QVERIFY2(page1.contains(q.value(0).toString()), qPrintable(q.value(0).toString()));
+  QVERIFY(page1.contains("generated " + QDate::currentDate().toString(Qt::ISODate)));
+
+  // Residual RMS per simulation: sqrt(mean (measured - simulated)^2) over the comparison's residual curves.
+  ui::ComparisonSelection sel;
+  sel.experimentId = experiment_;
+  sel.simulationIds = {sim0_, sim2_, sim3_};
+  const ui::ComparisonData shown = ui::buildComparison(*project_, sel);
+  QCOMPARE(shown.residuals.size(), std::size_t(2));  // scheme 0 is the reference, not a residual
+  for (const auto& r : shown.residuals) {
+    double sum = 0;
+    for (double v : r.residual_mps2) sum += v * v;
+    const QString rms = QString::number(std::sqrt(sum / r.residual_mps2.size()), 'g', 4);
+    QVERIFY2(page1.contains(rms), qPrintable(rms + " not in: " + page1));
+  }
+  QVERIFY(page1.contains("Residual RMS (measured − simulation)"));
+
+  // Table 7 highlight: the coating's MSD change from the stored rows, with the paper's figure.
+  double s2 = NAN, s3 = NAN;
+  for (const QJsonValue& v : QJsonDocument::fromJson(q.value(1).toString().toUtf8()).object()["rows"].toArray()) {
+    const QJsonObject r = v.toObject();
+    if (r["source"].toString() == QStringLiteral("simulation %1").arg(sim2_)) s2 = r["msd_from_ideal_m2ps4"].toDouble();
+    if (r["source"].toString() == QStringLiteral("simulation %1").arg(sim3_)) s3 = r["msd_from_ideal_m2ps4"].toDouble();
+  }
+  const double coating = 100.0 * (s3 - s2) / std::abs(s2);
+  QVERIFY2(page1.contains(QStringLiteral("MSD %1 %").arg(QString::asprintf("%+.2f", coating))), qPrintable(page1));
+  QVERIFY(page1.contains("(paper: -57.89 %)"));
+
+  // Loop closure: 0.52 -> 0.21 m/s^2 over a 0.18 m/s^2 noise floor = 2.89 -> 1.17 noise floors.
+  QVERIFY(page1.contains("Loop closure (scheme 2)"));
+  for (const char* v : {"0.52", "0.21", "0.18", "2.89", "1.17", "guide_friction (coulomb), explains 71 %",
+                        "a tone at 23.5 Hz"})
+    QVERIFY2(page1.contains(QString::fromUtf8(v)), v);
+
+  // Wear: the deepest node of the stored map and of each measured quadrant, against the imported depths.
+  const auto maps = db::loadWearMaps(*project_, sim2_);
+  const double deepest = *std::max_element(maps[0].depth_m.begin(), maps[0].depth_m.end());
+  QVERIFY2(page1.contains(QString::number(deepest * 1e6, 'g', 4)), qPrintable(page1));
+  const auto predicted = ui::quadrantMaxDepth_m(maps[0]);
+  for (int k = 0; k < 4; ++k) {
+    const double measured[] = {7.3, 6.8, 1.1, 0.9};
+    const QString row = QStringLiteral("quadrant %1–%2° %3 %4").arg(90 * k).arg(90 * (k + 1))
+                            .arg(QString::number(measured[k], 'g', 4), QString::number(predicted[k] * 1e6, 'g', 4));
+    QVERIFY2(page1.contains(row), qPrintable(row + " not in: " + page1));
+  }
+
+  // The verdict: the figures above in one sentence.
+  const report::ReportSummary summary = report::summarise(report::gatherReport(*project_, full_));
+  const QString verdict = report::verdictSentence(summary);
+  QVERIFY2(verdict.startsWith("Scheme 2 simulation matches the rig within 1.2 x the noise floor after adding guide friction; "
+                              "the coating cuts the simulated MSD by " + QString::number(-coating, 'f', 1) + " % (paper 57.89 %)"),
+           qPrintable(verdict));
+  QVERIFY2(page1.contains(flat(verdict)), qPrintable(verdict + " not in: " + page1));
+}
+
+// The body's parameter table of a pair that differs in one field: that row only (the appendix has them all).
+void TestReport::bodyShowsOnlyTheDifferingParameter() {
+  report::ReportOptions o;
+  o.htmlPath = out("pair.html");
+  o.pdfPath = out("pair.pdf");
+  const auto r = report::exportReport(*project_, pair_, o);
+  QVERIFY2(r.ok, qPrintable(r.error));
+  QFile f(o.htmlPath);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QString html = QString::fromUtf8(f.readAll());
+  const QString body = htmlSection(html, "parameters");
+  QVERIFY2(!body.isEmpty(), "no parameters section");
+  QCOMPARE(body.count("<tr>"), 2);  // the header and one parameter
+  QVERIFY2(body.contains("<td>bodies.slider.mass_kg</td><td>kg</td><td>2</td><td>2.5</td>"), qPrintable(body));
+  const QString appendix = htmlSection(html, "appendix-parameters");
+  QCOMPARE(appendix.count("<tr>"), 1 + int(report::flattenStudy(pairStudyA_).size()));
+  QVERIFY(appendix.contains("<td>bodies.crank.mass_kg</td>"));
+  const QString text = flat(runTool("pdftotext", {o.pdfPath, "-"}));
+  QVERIFY(text.contains("bodies.slider.mass_kg") && text.contains("Appendix A. Study parameters"));
+}
+
+// The HTML is the PDF's document: the same <h2> sections, in the same order (pdftotext reads them in page order).
+void TestReport::htmlHasThePdfSectionsInOrder() {
+  QFile f(out("report.html"));
+  if (!f.exists()) QSKIP("needs the PDF test's HTML");
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QString html = QString::fromUtf8(f.readAll());
+  const QStringList headings = htmlHeadings(html);
+  QVERIFY2(headings.size() >= 9, qPrintable(headings.join(" | ")));
+  QCOMPARE(headings.front(), QStringLiteral("What was compared"));
+  QCOMPARE(headings.back(), QStringLiteral("Appendix A. Study parameters"));
+  const QString text = flat(runTool("pdftotext", {"-layout", out("report.pdf"), "-"}));
+  qsizetype at = 0;
+  for (const QString& h : headings) {
+    const qsizetype found = text.indexOf(flat(h), at);
+    QVERIFY2(found >= 0, qPrintable("PDF lacks, or has out of order: " + h));
+    at = found + h.size();
+  }
+  // The summary's verdict and the figures are the same in both.
+  const QString verdict = report::verdictSentence(report::summarise(report::gatherReport(*project_, full_)));
+  QVERIFY(html.contains(verdict.toHtmlEscaped()));
+  QCOMPARE(html.count("data:image/svg+xml;base64,"), 5);  // acceleration, residual, three loop-closure charts
+  QCOMPARE(html.count("data:image/png;base64,"), 1);      // the wear figure
 }
 
 void TestReport::letterPagesAreLetterSized() {
@@ -381,9 +662,9 @@ void TestReport::htmlIsSelfContained() {
     QVERIFY2(ref.startsWith("data:"), qPrintable(ref.left(80)));
     ++count;
   }
-  QVERIFY(count >= 3);  // two charts, one wear map
+  QVERIFY(count >= 6);  // five charts, one wear figure
   QVERIFY(!html.contains("http://") && !html.contains("https://") && !html.contains("<link") && !html.contains("url("));
-  QVERIFY(html.contains("Study parameters used") && html.contains("Loop closure"));
+  QVERIFY(html.contains("Appendix A. Study parameters") && html.contains("Loop closure"));
 }
 
 void TestReport::loopClosureAndWearMapsOnlyWhenPresent() {
@@ -458,12 +739,14 @@ void TestReport::cliWritesTheReportWithoutADisplay() {
   const QString err = QString::fromUtf8(p.readAllStandardError());
   project_ = db::Project::open(projectPath_);
   QVERIFY2(p.exitCode() == 0, qPrintable(err));
-  QVERIFY2(err.contains("wear map rendering needs a display"), qPrintable(err));
   QVERIFY(QFile::exists(out("cli.pdf")));
   QVERIFY(QFile::exists(out("cli-csv/statistics.csv")));
   const QString text = runTool("pdftotext", {out("cli.pdf"), "-"});
-  QVERIFY(text.contains("wear map rendering needs a display"));
-  QVERIFY(text.contains("Maximum wear depth per quadrant"));
+  QVERIFY(text.contains("Maximum wear depth per quadrant") && text.contains("What was compared"));
+  // The wear figure is drawn without a display: the PDF holds its one raster image and no fallback text.
+  QVERIFY(!text.contains("needs a display") && !err.contains("needs a display"));
+  const QString images = runTool("pdfimages", {"-list", out("cli.pdf")});
+  QCOMPARE(images.split('\n', Qt::SkipEmptyParts).size() - 2, 1);
   // A bad destination: exit code 1 and the reason.
   QProcess bad;
   bad.setProcessEnvironment(env);

@@ -177,7 +177,7 @@ void TestStudyForm::duplicateSchemeThenAddTheCoatingGivesScheme3() {
   QVERIFY(form()->editField("/joints/C/contact/elastic_model", "coating_published"));
   QVERIFY(form()->editField("/joints/C/contact/restitution", "0.7"));
   QVERIFY(form()->editField("/joints/C/friction/coefficient", "0.08"));
-  QVERIFY(form()->editField("/joints/C/wear/coefficient_m2_per_N", "4e-16"));
+  QVERIFY(form()->editField("/joints/C/wear/coefficient_m2_per_N", "6.378e-15"));  // scheme 3's calibrated PTFE k
   emit form()->storeRequested("Scheme 2 + PTFE coating", form()->studyJson());
 
   const auto studies = jw::db::listItems(p, jw::db::ItemKind::Study);

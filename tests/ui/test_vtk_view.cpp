@@ -1,5 +1,5 @@
 // The VTK view renders off-screen into the widget: a coloured, opaque image that a
-// mouse drag rotates.
+// mouse drag rotates; its home view is set by the owner and "r" returns to it.
 #include <QDir>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -10,21 +10,35 @@
 #include <vtkCamera.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <mutex>
 #include <set>
 
 #include "image_checks.h"
+#include "synthetic_wear_map.h"
 #include "ui/gl_format.h"
 #include "ui/shell_surface.h"
 #include "ui/vtk_view.h"
+
+namespace {
+// A shell of the socket's radius with a 4 µm Gaussian patch facing the default camera
+// (from (1, -1.6, 0.9)), as the wear panel would show it.
+vtkSmartPointer<vtkPolyData> wornShell() {
+  return jw::ui::makeWearMapSurface(jw::test::gaussianWearMap(4e-6, {1.0, -1.6, 0.9}, 15.0), 0.01025);
+}
+void showWornShell(jw::ui::VtkView& view) { view.setSurface(wornShell(), jw::ui::kWearScalarName, "wear depth [µm]"); }
+}  // namespace
 
 class TestVtkView : public QObject {
   Q_OBJECT
  private slots:
   void rendersColouredOpaqueShell();
   void mouseDragRotatesCamera();
+  void homeViewAndTheRKey();
   void rendersAgainAfterReparenting();
   void framesRenderOffTheGuiThread();
 
@@ -41,7 +55,7 @@ class TestVtkView : public QObject {
 void TestVtkView::rendersColouredOpaqueShell() {
   jw::ui::VtkView view;
   view.resize(600, 480);
-  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  showWornShell(view);
   const QImage img = renderShown(view);
   QVERIFY(!img.isNull());
   QDir().mkpath("screenshots");
@@ -55,7 +69,7 @@ void TestVtkView::rendersColouredOpaqueShell() {
 void TestVtkView::mouseDragRotatesCamera() {
   jw::ui::VtkView view;
   view.resize(600, 480);
-  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  showWornShell(view);
   const QImage before = renderShown(view);
   QVERIFY(!before.isNull());
   double pos0[3];
@@ -81,6 +95,46 @@ void TestVtkView::mouseDragRotatesCamera() {
   QVERIFY2(changed > 0.02, qPrintable(QString("only %1 of pixels changed").arg(changed)));
 }
 
+// The owner sets the home view (the wear panel: looking at the worn zone); resetCamera and
+// the "r" key go back to it after the mouse has turned the camera away.
+void TestVtkView::homeViewAndTheRKey() {
+  jw::ui::VtkView view;
+  view.resize(600, 480);
+  const std::array<double, 3> eye{-0.3, 0.4, -0.866}, up{0.0, 0.0, 1.0};
+  view.setHomeView(eye, up);
+  showWornShell(view);  // setSurface resets the camera: to the home view
+  QVERIFY(!renderShown(view).isNull());
+  auto towardsEye = [&view] {
+    double dop[3];
+    view.renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    return std::array<double, 3>{-dop[0], -dop[1], -dop[2]};
+  };
+  const double n = std::hypot(eye[0], eye[1], eye[2]);
+  auto fromHome = [&](const std::array<double, 3>& d) {
+    return std::acos(std::clamp((d[0] * eye[0] + d[1] * eye[1] + d[2] * eye[2]) / n, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  };
+  QVERIFY2(fromHome(towardsEye()) < 0.01, qPrintable(QString::number(fromHome(towardsEye()))));
+  QCOMPARE(view.homeDirection(), eye);
+
+  const QPoint start(300, 240);
+  QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, start);
+  for (int i = 1; i <= 10; ++i) {
+    const QPointF p = start + QPoint(14 * i, 5 * i);
+    QMouseEvent move(QEvent::MouseMove, p, view.mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&view, &move);
+  }
+  QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, start + QPoint(140, 50));
+  view.grabFramebuffer();
+  QVERIFY2(fromHome(towardsEye()) > 5.0, "the drag did not turn the camera");
+
+  QTest::keyClick(&view, Qt::Key_R);
+  view.grabFramebuffer();
+  QVERIFY2(fromHome(towardsEye()) < 0.01, qPrintable(QString::number(fromHome(towardsEye()))));
+  double upNow[3];
+  view.renderer()->GetActiveCamera()->GetViewUp(upNow);
+  QVERIFY(std::abs(upNow[2]) > 0.99 * std::sqrt(1 - eye[2] * eye[2] / (n * n)));  // z up (as far as it can be)
+}
+
 // Moving the widget to another top-level window gives it a new GL context (as docking
 // does): VTK must release the old one's resources and render in the new one.
 void TestVtkView::rendersAgainAfterReparenting() {
@@ -89,7 +143,7 @@ void TestVtkView::rendersAgainAfterReparenting() {
   second.resize(640, 500);
   auto* view = new jw::ui::VtkView(&first);
   view->resize(600, 480);
-  view->setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  showWornShell(*view);
   first.show();
   QVERIFY(QTest::qWaitForWindowExposed(&first));
   QTest::qWait(100);
@@ -118,7 +172,7 @@ void TestVtkView::framesRenderOffTheGuiThread() {
   auto seen = std::make_shared<Seen>();  // outlives the view and its observer
   jw::ui::VtkView view;
   view.resize(600, 480);
-  view.setSurface(jw::ui::makeShellSurface(0.01025), jw::ui::kPlaceholderScalarName, "z [µm]");
+  showWornShell(view);
   QVERIFY(!renderShown(view).isNull());
   view.edit([seen](vtkRenderer* r) {  // runs on the render thread before the next frame
     auto cb = vtkSmartPointer<vtkCallbackCommand>::New();

@@ -83,6 +83,23 @@ class TestWearScaleLabels : public QObject {
       previous = luma;
     }
   }
+  void imagesAndTheLookupTableShareTheColours() {
+    // The software-drawn images (report, unwrapped map) and the 3D view's table: one map.
+    QCOMPARE(jw::report::viridisRgb(0.0), qRgb(0x44, 0x01, 0x54));
+    QCOMPARE(jw::report::viridisRgb(1.0), qRgb(0xfd, 0xe7, 0x25));
+    QCOMPARE(jw::report::viridisRgb(-0.5), jw::report::viridisRgb(0.0));  // clamped below the scale
+    QCOMPARE(jw::report::viridisRgb(7.0), jw::report::viridisRgb(1.0));   // and above it
+    const auto lut = jw::report::makeViridisLookupTable(0.0, 1.0);
+    for (int i = 0; i <= 20; ++i) {
+      double c[3];
+      lut->GetColor(i / 20.0, c);
+      const QRgb q = jw::report::viridisRgb(i / 20.0);
+      // The table holds 256 steps: a step of 1/255 moves a channel by at most 3 units.
+      QVERIFY2(std::abs(c[0] * 255 - qRed(q)) <= 3 && std::abs(c[1] * 255 - qGreen(q)) <= 3 &&
+                   std::abs(c[2] * 255 - qBlue(q)) <= 3,
+               qPrintable(QString::number(i)));
+    }
+  }
   void barCarriesTheScale() {
     const auto s = wearScale(0.0, 2.09e-7);
     vtkNew<vtkScalarBarActor> bar;

@@ -13,13 +13,16 @@
 #include <QTextDocument>
 #include <QTextBlock>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
 
 #include "db/comparison_store.h"
 #include "ui/report/report_charts.h"
+#include "ui/report/loop_closure_charts.h"
 #include "ui/report/report_data.h"
+#include "ui/report/report_summary.h"
 #include "ui/report/wear_render.h"
 
 namespace jw::report {
@@ -61,9 +64,11 @@ QString tableHtml(const QStringList& header, const std::vector<QStringList>& row
   return h + QStringLiteral("</tbody></table>");
 }
 
-Block heading(const QString& text, int level = 2) {
+// anchor: the HTML id of a section (the same sections, in the same order, in the PDF and the HTML).
+Block heading(const QString& text, int level = 2, const QString& anchor = {}) {
   Block b;
-  b.html = QStringLiteral("<h%1>%2</h%1>").arg(level).arg(esc(text));
+  b.html = anchor.isEmpty() ? QStringLiteral("<h%1>%2</h%1>").arg(level).arg(esc(text))
+                            : QStringLiteral("<h%1 id=\"%3\">%2</h%1>").arg(level).arg(esc(text), anchor);
   b.keepWithNext = true;
   return b;
 }
@@ -91,10 +96,10 @@ QString solverSummary(const SimulationPart& s) {
   return parts.join(QStringLiteral("; "));
 }
 
-struct WearImage {
-  qint64 simulation = 0;
-  QString name;
+// The wear maps as one image: a row per simulation, its shell view and its unwrapped map side by side.
+struct WearFigure {
   QImage image;
+  double scaleMax_m = NAN;  // the one colour scale of every row
 };
 
 // The statistics table: rows then % change rows.
@@ -118,188 +123,154 @@ std::vector<QStringList> statisticsRows(const ReportData& d, std::vector<bool>* 
   return rows;
 }
 
-std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const std::vector<WearImage>& wearImages,
-                               const QStringList& wearNotes) {
+// A parameter table, one value column per simulation; rows that differ in bold.
+QString parameterTableHtml(const std::vector<const SimulationPart*>& sims, bool onlyDiffering) {
+  std::vector<std::vector<Parameter>> lists;
+  QStringList header{QObject::tr("parameter"), QObject::tr("unit")};
+  for (const auto* s : sims) {
+    lists.push_back(s->parameters);
+    header << simLabel(*s);
+  }
+  std::vector<QStringList> rows;
+  std::vector<bool> bold;
+  for (const ParameterRow& r : parameterTable(lists, onlyDiffering)) {
+    QStringList row{r.path, r.unit};
+    for (const QString& v : r.values) row << v;
+    rows.push_back(row);
+    bold.push_back(r.differs && !onlyDiffering);
+  }
+  std::vector<int> widths{30, 7};
+  for (size_t i = 0; i < sims.size(); ++i) widths.push_back(63 / static_cast<int>(sims.size()));
+  return tableHtml(header, rows, bold, widths);
+}
+
+QString percentText(double fraction) { return std::isfinite(fraction) ? QString::number(100.0 * fraction, 'f', 0) + " %" : "—"; }
+
+// Page 1: the verdict, what was compared and the key figures; every number from ReportData via the
+// summary. One block: it is laid out as one piece (no gaps between blocks), so it fits the page.
+void summaryPage(const ReportData& d, const ReportSummary& s, const QString& title, std::vector<Block>& out) {
+  auto h2 = [](const QString& text, const char* anchor) {
+    return QStringLiteral("<h2 id=\"%1\">%2</h2>").arg(QLatin1String(anchor), esc(text));
+  };
+  auto h3 = [](const QString& text) { return QStringLiteral("<h3>%1</h3>").arg(esc(text)); };
+  QString h = QStringLiteral("<h1>%1</h1><table width=\"100%\" cellpadding=\"6\" cellspacing=\"0\" border=\"0\" "
+                             "bgcolor=\"#eef3f8\"><tr><td><b>%2</b></td></tr></table>")
+                  .arg(esc(title), esc(verdictSentence(s)));
+
+  h += h2(QObject::tr("What was compared"), "compared");
+  std::vector<QStringList> rows = {
+      {QObject::tr("Rig (study)"), s.rig.isEmpty() ? QStringLiteral("—") : s.rig},
+      {QObject::tr("Simulations"), s.simulations.isEmpty() ? QObject::tr("none") : s.simulations.join(QStringLiteral("; "))},
+      {QObject::tr("Experiment"), s.measured ? s.experiment : QObject::tr("none: simulations only")}};
+  if (s.measured) rows.push_back({QObject::tr("Trials (%1)").arg(s.trials.size()), s.trials.join(QStringLiteral("; "))});
+  rows.push_back({QObject::tr("Comparison"), QObject::tr("%1, saved %2").arg(s.comparison, s.comparisonSaved)});
+  rows.push_back({QObject::tr("Report"), QObject::tr("generated %1 by JointWear %2").arg(s.reportGenerated, d.engineVersion)});
+  rows.push_back({QObject::tr("Project"), QDir::toNativeSeparators(QFileInfo(d.projectPath).absoluteFilePath())});
+  if (!d.comparisonNotes.isEmpty()) rows.push_back({QObject::tr("Notes"), d.comparisonNotes});
+  h += tableHtml({QObject::tr("Item"), QObject::tr("Value")}, rows, {}, {22, 78});
+
+  h += h2(QObject::tr("Key figures"), "key-figures");
+  if (!s.residuals.empty()) {
+    std::vector<QStringList> r;
+    for (const auto& x : s.residuals) r.push_back({x.simulation, num(x.rms_mps2, 4)});
+    h += h3(s.measured ? QObject::tr("Residual RMS (measured − simulation)") : QObject::tr("Residual RMS (simulation − reference)"));
+    h += tableHtml({QObject::tr("simulation"), QObject::tr("residual RMS [m/s²]")}, r, {}, {50, 50});
+  }
+  h += h3(QObject::tr("Table 7 highlights"));
+  QStringList changes;
+  for (const auto& c : s.changes) changes << QString(c.text).replace(QStringLiteral("->"), QStringLiteral("→"));
+  h += changes.isEmpty() ? para(QObject::tr("No change row: it needs Schemes 2 and 3, or a measured and a simulated row of "
+                                            "one scheme."))
+                         : list(changes);
+  if (s.loopClosure) {
+    const auto& l = *s.loopClosure;
+    h += h3(QObject::tr("Loop closure (scheme %1)").arg(l.schemeKey.isEmpty() ? QStringLiteral("?") : l.schemeKey));
+    h += tableHtml({QObject::tr("residual, all samples"), QObject::tr("before"), QObject::tr("after")},
+                   {{QObject::tr("RMS [m/s²]"), num(l.rmsBefore_mps2), num(l.rmsAfter_mps2)},
+                    {QObject::tr("× noise floor (%1 m/s²)").arg(num(l.noiseFloor_mps2)), num(l.beforeOverNoise(), 3),
+                     num(l.afterOverNoise(), 3)}},
+                   {}, {50, 25, 25});
+    QStringList effects;
+    for (const auto& e : l.effects)
+      effects << QObject::tr("%1%2, explains %3 of the excess residual")
+                     .arg(e.id, e.variant.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(e.variant), percentText(e.explained_fraction));
+    h += para(QObject::tr("Effects found: %1. Unexplained: %2.")
+                  .arg(effects.isEmpty() ? QObject::tr("none") : effects.join(QStringLiteral("; ")),
+                       l.unexplained.isEmpty() ? QObject::tr("nothing the analysis flagged") : l.unexplained.join(QStringLiteral("; "))));
+  }
+  if (!s.wear.empty()) {
+    h += h3(QObject::tr("Wear depth, predicted against measured [µm]"));
+    QStringList header{QString()};
+    if (s.measured) header << QObject::tr("measured");
+    for (const auto& w : s.wear) header << w.simulation;
+    std::vector<QStringList> r;
+    QStringList maxRow{QObject::tr("maximum")};
+    if (s.measured) maxRow << um(s.measuredMax_m);
+    for (const auto& w : s.wear) maxRow << um(w.max_m);
+    r.push_back(maxRow);
+    for (int q = 0; q < 4 && s.measured; ++q) {
+      if (!std::isfinite(s.measuredQuadrantMax_m[q])) continue;  // the quadrants the rig measured
+      QStringList row{QObject::tr("quadrant %1–%2°").arg(90 * q).arg(90 * (q + 1)), um(s.measuredQuadrantMax_m[q])};
+      for (const auto& w : s.wear) row << um(w.quadrantMax_m[q]);
+      r.push_back(row);
+    }
+    h += tableHtml(header, r);
+  }
+  out.push_back(html(h));
+}
+
+std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const WearFigure& wear, const QStringList& wearNotes) {
   std::vector<Block> out;
-  // Title, project and date.
-  {
-    QString h = QStringLiteral("<h1>%1</h1>").arg(esc(title));
-    std::vector<QStringList> rows = {
-        {QObject::tr("Project"), QDir::toNativeSeparators(QFileInfo(d.projectPath).absoluteFilePath())},
-        {QObject::tr("Comparison"), QStringLiteral("%1 \"%2\", saved %3").arg(d.comparisonId).arg(d.comparisonName, d.comparisonCreated)},
-        {QObject::tr("Report generated"), d.generated.toString(Qt::ISODate)},
-        {QObject::tr("Program"), QStringLiteral("JointWear %1").arg(d.engineVersion)}};
-    if (!d.comparisonNotes.isEmpty()) rows.push_back({QObject::tr("Notes"), d.comparisonNotes});
-    h += tableHtml({QObject::tr("Item"), QObject::tr("Value")}, rows);
-    out.push_back(html(h));
-    if (!d.notes.isEmpty()) out.push_back(html(para(QObject::tr("Remarks:")) + list(d.notes)));
-  }
-
-  // Simulations: engine and solver.
-  out.push_back(heading(QObject::tr("1. Simulations: engine and solver settings")));
-  if (d.simulations.empty()) {
-    out.push_back(html(para(QObject::tr("The comparison holds no simulation."))));
-  } else {
-    std::vector<QStringList> rows;
-    for (const auto& s : d.simulations)
-      rows.push_back({QString::number(s.info.id), s.info.name, s.info.scheme_key, s.info.status, s.info.engine_version,
-                      num(s.info.wall_time_s, 4), solverSummary(s)});
-    out.push_back(html(tableHtml({QObject::tr("id"), QObject::tr("name"), QObject::tr("scheme"), QObject::tr("status"),
-                                  QObject::tr("engine version"), QObject::tr("wall time [s]"), QObject::tr("solver settings")},
-                                 rows)));
-    // Every study parameter, one column per simulation; differing rows in bold.
-    out.push_back(heading(QObject::tr("2. Study parameters used")));
-    std::map<QString, std::pair<QString, std::vector<QString>>> table;  // path -> unit, values
-    for (size_t i = 0; i < d.simulations.size(); ++i)
-      for (const Parameter& p : d.simulations[i].parameters) {
-        auto& e = table[p.path];
-        e.first = p.unit;
-        e.second.resize(d.simulations.size());
-        e.second[i] = p.value;
-      }
-    QStringList header{QObject::tr("parameter"), QObject::tr("unit")};
-    for (const auto& s : d.simulations) header << simLabel(s);
-    std::vector<QStringList> prow;
-    std::vector<bool> bold;
-    std::vector<int> paramWidths{30, 7};
-    for (size_t i = 0; i < d.simulations.size(); ++i) paramWidths.push_back(63 / static_cast<int>(d.simulations.size()));
-    for (auto& [path, e] : table) {
-      e.second.resize(d.simulations.size());
-      QStringList r{path, e.first};
-      bool differs = false;
-      for (const QString& v : e.second) {
-        r << v;
-        differs |= v != e.second.front();
-      }
-      prow.push_back(r);
-      bold.push_back(differs);
-    }
-    out.push_back(html(para(QObject::tr("The scheme-resolved study each simulation ran, as stored with it. Units follow "
-                                        "the parameter names; \"1\" is dimensionless. Rows in bold differ between "
-                                        "simulations.")) +
-                       tableHtml(header, prow, bold, paramWidths)));
-  }
-
-  // Measured data: provenance.
-  out.push_back(heading(QObject::tr("3. Measured data")));
-  if (!d.measured) {
-    out.push_back(html(para(QObject::tr("The comparison has no experiment."))));
-  } else {
-    const auto& m = *d.measured;
-    out.push_back(html(tableHtml({QObject::tr("Item"), QObject::tr("Value")},
-                                 {{QObject::tr("Experiment"), QStringLiteral("%1 \"%2\"").arg(m.info.id).arg(m.info.name)},
-                                  {QObject::tr("Rig"), m.info.rig},
-                                  {QObject::tr("Scheme"), m.info.scheme},
-                                  {QObject::tr("Date"), m.info.date},
-                                  {QObject::tr("Operator"), m.info.operator_name},
-                                  {QObject::tr("Notes"), m.info.notes}})));
-    std::vector<QStringList> trows;
-    for (const auto& t : m.trials) trows.push_back({QString::number(t.number), t.source_file, t.angle_source});
-    out.push_back(heading(QObject::tr("Trials"), 3));
-    out.push_back(html(tableHtml({QObject::tr("trial"), QObject::tr("file"), QObject::tr("crank angle from")}, trows)));
-    out.push_back(heading(QObject::tr("Trimming and averaging"), 3));
-    out.push_back(html(list(m.processing)));
-    if (!m.wear.empty()) {
-      std::vector<QStringList> wrows;
-      for (const auto& w : m.wear) wrows.push_back({w.kind, w.source_file, um(w.max_depth_m)});
-      out.push_back(heading(QObject::tr("Wear measurements"), 3));
-      out.push_back(html(tableHtml({QObject::tr("kind"), QObject::tr("file"), QObject::tr("max depth [µm]")}, wrows)));
-    }
-  }
-
-  // Acceleration overlays.
+  const ReportSummary summary = summarise(d);
+  summaryPage(d, summary, title, out);
   Block pageBreak;
   pageBreak.kind = Block::Kind::PageBreak;
   out.push_back(pageBreak);
-  out.push_back(heading(QObject::tr("4. Slider acceleration over one crank cycle")));
-  {
+
+  int section = 0, figure = 0;
+  auto sectionHeading = [&](const QString& text, const QString& anchor) {
+    return heading(QStringLiteral("%1. %2").arg(++section).arg(text), 2, anchor);
+  };
+  auto chartBlock = [&](ChartSpec spec, const QString& caption) {
     Block c;
     c.kind = Block::Kind::Chart;
-    c.chart.title = QObject::tr("Slider acceleration");
-    c.chart.yTitle = QObject::tr("acceleration [m/s²]");
-    c.chart.series = d.accel;
-    c.chart.band = true;
-    c.caption = QObject::tr("Figure 1. Slider acceleration along the guide against crank angle: the reference (dashed), "
-                            "the measured mean with the spread between trials, and the simulations (last recorded cycle).");
-    out.push_back(c);
+    c.chart = std::move(spec);
+    c.caption = QObject::tr("Figure %1. %2").arg(++figure).arg(caption);
+    return c;
+  };
+
+  // Acceleration overlays and residuals.
+  out.push_back(sectionHeading(QObject::tr("Slider acceleration over one crank cycle"), QStringLiteral("acceleration")));
+  {
+    ChartSpec c;
+    c.title = QObject::tr("Slider acceleration");
+    c.yTitle = QObject::tr("acceleration [m/s²]");
+    c.series = d.accel;
+    c.band = true;
+    out.push_back(chartBlock(c, QObject::tr("Slider acceleration along the guide against crank angle: the reference "
+                                            "(dashed), the measured mean with the spread between trials, and the "
+                                            "simulations (last recorded cycle).")));
   }
   if (!d.residuals.empty()) {
-    Block c;
-    c.kind = Block::Kind::Chart;
-    c.chart.title = QObject::tr("Residuals");
-    c.chart.yTitle = QObject::tr("residual [m/s²]");
-    c.chart.series = d.residuals;
-    c.caption = d.measured ? QObject::tr("Figure 2. Measured minus simulated acceleration, on the measured crank-angle grid.")
-                           : QObject::tr("Figure 2. Simulated minus reference acceleration.");
-    out.push_back(c);
-  }
-
-  // Statistics.
-  out.push_back(heading(QObject::tr("5. Acceleration statistics (Table 7)")));
-  {
-    std::vector<bool> bold;
-    const auto rows = statisticsRows(d, &bold);
-    out.push_back(html(
-        para((d.rowsFromDatabase ? QObject::tr("As stored with the comparison.")
-                                 : QObject::tr("Computed from the stored curves (the comparison stored none).")) +
-             QObject::tr(" Change rows: 100 (to − from) / |from|; the coating's effect from Scheme 2 (uncoated) to "
-                         "Scheme 3 (coated), as in the paper; measured against simulated of the same scheme.") +
-             (d.referenceRig ? QObject::tr(" The paper's figure: the coating cut the measured MSD by 57.89 %.")
-                             : QString())) +
-        tableHtml({QObject::tr("scheme"), QObject::tr("source"), QObject::tr("max [m/s²]"), QObject::tr("min [m/s²]"),
-                   QObject::tr("mean |a| [m/s²]"), QObject::tr("RMS [m/s²]"), QObject::tr("MSD from ideal [m²/s⁴]")},
-                  rows, bold)));
-  }
-
-  // Wear.
-  out.push_back(heading(QObject::tr("6. Wear: measured against predicted")));
-  {
-    bool anyMap = false;
-    for (const auto& s : d.simulations) {
-      if (s.wearMaps.empty()) {
-        out.push_back(html(para(QObject::tr("%1 \"%2\": no wear map.").arg(simLabel(s), s.info.name))));
-        continue;
-      }
-      anyMap = true;
-      for (const auto& wi : wearImages)
-        if (wi.simulation == s.info.id) {
-          Block b;
-          b.kind = Block::Kind::Image;
-          b.image = wi.image;
-          b.caption = QObject::tr("Wear depth on the %1, %2 \"%3\" (%4), with the socket frame's axes.")
-                          .arg(QString::fromStdString(s.wearMaps.front().surface), simLabel(s), s.info.name, wi.name);
-          out.push_back(b);
-        }
-    }
-    if (!wearNotes.isEmpty()) out.push_back(html(list(wearNotes)));
-    QStringList header{QObject::tr("quadrant [deg]")};
-    if (d.measured) header << QObject::tr("measured [µm]");
-    std::vector<const SimulationPart*> withMaps;
-    for (const auto& s : d.simulations)
-      if (!s.wearMaps.empty()) withMaps.push_back(&s);
-    for (const auto* s : withMaps) header << QObject::tr("%1 [µm]").arg(simLabel(*s));
-    if (d.measured)
-      for (const auto* s : withMaps) header << QObject::tr("%1 / measured").arg(simLabel(*s));
-    std::vector<QStringList> qrows;
-    for (int q = 0; q < 4; ++q) {
-      QStringList r{QStringLiteral("%1–%2").arg(90 * q).arg(90 * (q + 1))};
-      if (d.measured) r << um(d.measured->quadrantMax_m[q]);
-      for (const auto* s : withMaps) r << um(s->quadrantMax_m[q]);
-      if (d.measured)
-        for (const auto* s : withMaps) r << num(s->quadrantMax_m[q] / d.measured->quadrantMax_m[q], 3);
-      qrows.push_back(r);
-    }
-    if (anyMap || (d.measured && !d.measured->wear.empty())) {
-      out.push_back(heading(QObject::tr("Maximum wear depth per quadrant"), 3));
-      out.push_back(html(para(QObject::tr("Quadrants around the shell's x axis, azimuth from +y towards +z.")) +
-                         tableHtml(header, qrows)));
-    }
+    ChartSpec c;
+    c.title = QObject::tr("Residuals");
+    c.yTitle = QObject::tr("residual [m/s²]");
+    c.series = d.residuals;
+    out.push_back(chartBlock(c, d.measured ? QObject::tr("Measured minus simulated acceleration, on the measured crank-angle grid.")
+                                           : QObject::tr("Simulated minus reference acceleration.")));
+    std::vector<QStringList> rows;
+    for (const Series& r : d.residuals) rows.push_back({r.label, num(r.rms_mps2, 4)});
+    out.push_back(html(tableHtml({QObject::tr("residual"), QObject::tr("RMS over the cycle [m/s²]")}, rows, {}, {50, 50})));
   }
 
   // Loop closure.
   if (!d.loopClosure.isEmpty()) {
     const QJsonObject& lc = d.loopClosure;
-    out.push_back(heading(QObject::tr("7. Loop closure: residual before and after the fitted effects")));
+    out.push_back(sectionHeading(QObject::tr("Loop closure: residual before and after the fitted effects"),
+                                 QStringLiteral("loop-closure")));
+    if (!d.loopClosureCurves.empty())
+      for (const ChartSpec& c : loopClosureCharts(d.loopClosureCurves))
+        out.push_back(chartBlock(c, QObject::tr("Loop closure: %1.").arg(c.title)));
     const QJsonObject cyc = lc.value("cycle_averaged").toObject();
     std::vector<QStringList> rows = {
         {QObject::tr("RMS residual, all samples [m/s²]"), num(lc.value("rms_before_mps2").toDouble(NAN)),
@@ -331,6 +302,13 @@ std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const 
                                     QObject::tr("Δχ²"), QObject::tr("ΔBIC"), QObject::tr("p")},
                                    er)));
     }
+    const QJsonArray unexplained = lc.value("unexplained").toArray();
+    if (!unexplained.isEmpty()) {
+      QStringList u;
+      for (const QJsonValue& v : unexplained) u << v.toObject().value("description").toString();
+      out.push_back(heading(QObject::tr("Unexplained"), 3));
+      out.push_back(html(list(u)));
+    }
     const QJsonArray cands = lc.value("candidates").toArray();
     if (!cands.isEmpty()) {
       std::vector<QStringList> cr;
@@ -346,6 +324,158 @@ std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const 
                                    cr)));
     }
   }
+
+  // Wear: every simulation's shell on one scale, then the quadrant table.
+  out.push_back(sectionHeading(QObject::tr("Wear: measured against predicted"), QStringLiteral("wear")));
+  {
+    std::vector<const SimulationPart*> withMaps;
+    QStringList without;
+    for (const auto& s : d.simulations) {
+      if (s.socketMap >= 0)
+        withMaps.push_back(&s);
+      else
+        without << QObject::tr("%1 \"%2\": no wear map.").arg(simLabel(s), s.info.name);
+    }
+    if (!without.isEmpty()) out.push_back(html(para(without.join(QLatin1Char(' ')))));
+    if (!wear.image.isNull()) {
+      Block b;
+      b.kind = Block::Kind::Image;
+      b.image = wear.image;
+      b.caption = QObject::tr("Figure %1. Wear depth of the socket shell, one row per simulation, all on one colour scale "
+                              "(0–%2 µm): the shell seen towards its deepest wear, and the unwrapped map (azimuth about "
+                              "the socket x axis against the polar angle from +x) with each quadrant's predicted "
+                              "maximum%3.")
+                      .arg(++figure)
+                      .arg(um(wear.scaleMax_m), d.measured ? QObject::tr(" and the rig's measured one") : QString());
+      out.push_back(b);
+    }
+    if (!wearNotes.isEmpty()) out.push_back(html(list(wearNotes)));
+    QStringList header{QObject::tr("quadrant [deg]")};
+    if (d.measured) header << QObject::tr("measured [µm]");
+    for (const auto* s : withMaps) header << QObject::tr("%1 [µm]").arg(simLabel(*s));
+    if (d.measured)
+      for (const auto* s : withMaps) header << QObject::tr("%1 / measured").arg(simLabel(*s));
+    std::vector<QStringList> qrows;
+    for (int q = 0; q < 4; ++q) {
+      QStringList r{QStringLiteral("%1–%2").arg(90 * q).arg(90 * (q + 1))};
+      if (d.measured) r << um(d.measured->quadrantMax_m[q]);
+      for (const auto* s : withMaps) r << um(s->quadrantMax_m[q]);
+      if (d.measured)
+        for (const auto* s : withMaps) r << num(s->quadrantMax_m[q] / d.measured->quadrantMax_m[q], 3);
+      qrows.push_back(r);
+    }
+    if (!withMaps.empty() || (d.measured && !d.measured->wear.empty())) {
+      out.push_back(heading(QObject::tr("Maximum wear depth per quadrant"), 3));
+      out.push_back(html(para(QObject::tr("Quadrants around the shell's x axis, azimuth from +y towards +z.")) +
+                         tableHtml(header, qrows)));
+    }
+  }
+
+  // Statistics.
+  out.push_back(sectionHeading(QObject::tr("Acceleration statistics (Table 7)"), QStringLiteral("table-7")));
+  {
+    std::vector<bool> bold;
+    const auto rows = statisticsRows(d, &bold);
+    out.push_back(html(
+        para((d.rowsFromDatabase ? QObject::tr("As stored with the comparison.")
+                                 : QObject::tr("Computed from the stored curves (the comparison stored none).")) +
+             QObject::tr(" Change rows: 100 (to − from) / |from|; the coating's effect from Scheme 2 (uncoated) to "
+                         "Scheme 3 (coated), as in the paper; measured against simulated of the same scheme.") +
+             (d.referenceRig ? QObject::tr(" The paper's figure: the coating cut the measured MSD by 57.89 %.")
+                             : QString())) +
+        tableHtml({QObject::tr("scheme"), QObject::tr("source"), QObject::tr("max [m/s²]"), QObject::tr("min [m/s²]"),
+                   QObject::tr("mean |a| [m/s²]"), QObject::tr("RMS [m/s²]"), QObject::tr("MSD from ideal [m²/s⁴]")},
+                  rows, bold)));
+  }
+
+  // Parameters: only what differs between the simulations (the full lists are in the appendix).
+  std::vector<const SimulationPart*> sims;
+  for (const auto& s : d.simulations) sims.push_back(&s);
+  out.push_back(sectionHeading(QObject::tr("Parameters that differ between the simulations"), QStringLiteral("parameters")));
+  if (sims.size() < 2)
+    out.push_back(html(para(QObject::tr("Fewer than two simulations: nothing to set apart. The appendix lists every parameter."))));
+  else if (parameterTable([&] {
+             std::vector<std::vector<Parameter>> l;
+             for (const auto* s : sims) l.push_back(s->parameters);
+             return l;
+           }(), true).empty())
+    out.push_back(html(para(QObject::tr("The simulations ran the same parameters. The appendix lists them."))));
+  else
+    out.push_back(html(para(QObject::tr("The scheme-resolved study parameters whose values differ between the "
+                                        "simulations, as stored with each run; every parameter is in the appendix. "
+                                        "Units follow the parameter names; \"1\" is dimensionless.")) +
+                       parameterTableHtml(sims, true)));
+
+  // Provenance: what ran and what was measured.
+  out.push_back(sectionHeading(QObject::tr("Simulations: engine and solver settings"), QStringLiteral("simulations")));
+  if (d.simulations.empty()) {
+    out.push_back(html(para(QObject::tr("The comparison holds no simulation."))));
+  } else {
+    std::vector<QStringList> rows;
+    for (const auto& s : d.simulations)
+      rows.push_back({QString::number(s.info.id), s.info.name, s.info.scheme_key, s.info.status, s.info.engine_version,
+                      num(s.info.wall_time_s, 4), solverSummary(s)});
+    out.push_back(html(tableHtml({QObject::tr("id"), QObject::tr("name"), QObject::tr("scheme"), QObject::tr("status"),
+                                  QObject::tr("engine version"), QObject::tr("wall time [s]"), QObject::tr("solver settings")},
+                                 rows)));
+  }
+  out.push_back(sectionHeading(QObject::tr("Measured data"), QStringLiteral("measured")));
+  if (!d.measured) {
+    out.push_back(html(para(QObject::tr("The comparison has no experiment."))));
+  } else {
+    const auto& m = *d.measured;
+    out.push_back(html(tableHtml({QObject::tr("Item"), QObject::tr("Value")},
+                                 {{QObject::tr("Experiment"), QStringLiteral("%1 \"%2\"").arg(m.info.id).arg(m.info.name)},
+                                  {QObject::tr("Rig"), m.info.rig},
+                                  {QObject::tr("Scheme"), m.info.scheme},
+                                  {QObject::tr("Date"), m.info.date},
+                                  {QObject::tr("Operator"), m.info.operator_name},
+                                  {QObject::tr("Notes"), m.info.notes}})));
+    std::vector<QStringList> trows;
+    for (const auto& t : m.trials) trows.push_back({QString::number(t.number), t.source_file, t.angle_source});
+    out.push_back(heading(QObject::tr("Trials"), 3));
+    out.push_back(html(tableHtml({QObject::tr("trial"), QObject::tr("file"), QObject::tr("crank angle from")}, trows)));
+    out.push_back(heading(QObject::tr("Trimming and averaging"), 3));
+    out.push_back(html(list(m.processing)));
+    if (!m.wear.empty()) {
+      std::vector<QStringList> wrows;
+      for (const auto& w : m.wear) wrows.push_back({w.kind, w.source_file, um(w.max_depth_m)});
+      out.push_back(heading(QObject::tr("Wear measurements"), 3));
+      out.push_back(html(tableHtml({QObject::tr("kind"), QObject::tr("file"), QObject::tr("max depth [µm]")}, wrows)));
+    }
+  }
+  if (!d.notes.isEmpty()) {
+    out.push_back(heading(QObject::tr("Remarks"), 3));
+    out.push_back(html(list(d.notes)));
+  }
+
+  // Appendix: each study's full parameter list (one column per simulation of it).
+  out.push_back(pageBreak);
+  out.push_back(heading(QObject::tr("Appendix A. Study parameters"), 2, QStringLiteral("appendix-parameters")));
+  if (d.simulations.empty()) {
+    out.push_back(html(para(QObject::tr("The comparison holds no simulation."))));
+  } else {
+    out.push_back(html(para(QObject::tr("The scheme-resolved study each simulation ran, as stored with it. Units follow "
+                                        "the parameter names; \"1\" is dimensionless. Rows in bold differ between "
+                                        "the simulations of a study."))));
+    std::vector<std::pair<qint64, std::vector<const SimulationPart*>>> byStudy;  // in order of first appearance
+    for (const auto& s : d.simulations) {
+      auto it = std::find_if(byStudy.begin(), byStudy.end(), [&](const auto& e) { return s.info.study_id > 0 && e.first == s.info.study_id; });
+      if (it == byStudy.end()) {
+        byStudy.push_back({s.info.study_id, {}});
+        it = byStudy.end() - 1;
+      }
+      it->second.push_back(&s);
+    }
+    for (const auto& [studyId, members] : byStudy) {
+      const QString name = members.front()->studyName;
+      out.push_back(heading(studyId > 0 ? QObject::tr("Study %1 \"%2\"").arg(studyId).arg(name)
+                                        : QObject::tr("The study of %1 \"%2\"").arg(simLabel(*members.front()), name),
+                            3));
+      out.push_back(html(parameterTableHtml(members, false)));
+    }
+  }
+
   // A heading and the text after it become one block: a long table never leaves its heading behind.
   std::vector<Block> merged;
   for (Block& b : out) {
@@ -358,6 +488,44 @@ std::vector<Block> buildBlocks(const ReportData& d, const QString& title, const 
     merged.push_back(std::move(b));
   }
   return merged;
+}
+
+// Every simulation's socket map, shell view and unwrapped map side by side, on the largest depth among them.
+WearFigure renderWearFigure(const ReportData& d, QStringList* notes) {
+  std::vector<const SimulationPart*> sims;
+  double top = 0.0;
+  for (const auto& s : d.simulations)
+    if (s.socketMap >= 0) {
+      sims.push_back(&s);
+      if (std::isfinite(s.maxDepth_m)) top = std::max(top, s.maxDepth_m);
+    }
+  WearFigure f;
+  if (sims.empty()) return f;
+  f.scaleMax_m = top > 0 ? top : NAN;  // no wear anywhere: each image picks its own bar
+  WearImageOptions o;
+  o.scaleMax_m = f.scaleMax_m;
+  if (d.measured) o.measuredQuadrantMax_m = d.measured->quadrantMax_m;
+  constexpr int kShellW = 700, kMapW = 1100, kRowH = 560;
+  QImage img(kShellW + kMapW, kRowH * static_cast<int>(sims.size()), QImage::Format_RGB32);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  bool any = false;
+  for (size_t i = 0; i < sims.size(); ++i) {
+    const SimulationPart& s = *sims[i];
+    const results::WearMap& map = s.wearMaps[static_cast<size_t>(s.socketMap)];
+    o.title = QObject::tr("Scheme %1 (sim %2)").arg(s.info.scheme_key).arg(s.info.id);
+    const QImage shell = renderShellView(map, o, kShellW, kRowH), flat = renderUnwrappedMap(map, o, kMapW, kRowH);
+    if (shell.isNull() || flat.isNull()) {
+      *notes << QObject::tr("%1: the wear map could not be drawn (grid %2 x %3).").arg(simLabel(s)).arg(map.rows).arg(map.columns);
+      continue;
+    }
+    p.drawImage(QPoint(0, kRowH * static_cast<int>(i)), shell);
+    p.drawImage(QPoint(kShellW, kRowH * static_cast<int>(i)), flat);
+    any = true;
+  }
+  p.end();
+  if (any) f.image = img;
+  return f;
 }
 
 // ---------------------------------------------------------------- PDF
@@ -529,7 +697,8 @@ QByteArray renderHtml(const std::vector<Block>& blocks, const QString& title) {
                  .arg(QString::fromLatin1(png.toBase64()), esc(b.caption));
         break;
       }
-      case Block::Kind::PageBreak:
+      case Block::Kind::PageBreak:  // where the PDF starts a new page: printing the HTML does too
+        h += QStringLiteral("<div style=\"break-after: page\"></div>\n");
         break;
     }
   }
@@ -727,30 +896,18 @@ ReportOutcome exportReport(db::Project& project, qint64 comparisonId, const Repo
     const ReportData data = gatherReport(project, comparisonId);
     const QString title = opt.title.isEmpty() ? QObject::tr("JointWear report: %1").arg(data.comparisonName) : opt.title;
 
-    if (!step(0.2, QObject::tr("rendering the wear maps"))) return out;
-    std::vector<WearImage> images;
+    if (!step(0.2, QObject::tr("drawing the wear maps"))) return out;
     QStringList wearNotes;
-    bool anyMap = false;
-    for (const auto& s : data.simulations) anyMap |= !s.wearMaps.empty();
-    if (anyMap) {
-      const QString why = opt.renderWearMaps ? wearRenderingUnavailable() : QObject::tr("wear map images not requested");
-      if (!why.isEmpty()) {
-        wearNotes << QObject::tr("Wear map images left out: %1. The quadrant table and the CSV hold the depths.").arg(why);
-      } else {
-        for (const auto& s : data.simulations)
-          for (const auto& m : s.wearMaps) {
-            QString err;
-            QImage img = renderWearMap(m, 1500, 620, &err);
-            if (img.isNull())
-              wearNotes << QObject::tr("simulation %1, %2: %3").arg(s.info.id).arg(QString::fromStdString(m.name), err);
-            else
-              images.push_back({s.info.id, QString::fromStdString(m.name), img});
-          }
-      }
-    }
+    WearFigure wear;
+    const bool anyMap = std::any_of(data.simulations.begin(), data.simulations.end(),
+                                    [](const SimulationPart& s) { return s.socketMap >= 0; });
+    if (anyMap && !opt.renderWearMaps)
+      wearNotes << QObject::tr("Wear map images not requested: the quadrant table and the CSV hold the depths.");
+    else if (anyMap)
+      wear = renderWearFigure(data, &wearNotes);
     out.notes = data.notes + wearNotes;
 
-    const std::vector<Block> blocks = buildBlocks(data, title, images, wearNotes);
+    const std::vector<Block> blocks = buildBlocks(data, title, wear, wearNotes);
     AtomicOutputs outputs;
     QByteArray pdf, html;
     if (!opt.pdfPath.isEmpty()) {

@@ -4,13 +4,19 @@
 // (one self-contained file, images inlined as data: URIs) and CSV (one file per
 // table and per plotted series, units in the headers).
 //
+// The PDF and the HTML are one document, in this order: page 1 the summary (the
+// verdict in one sentence, what was compared, the key figures: report_summary.h),
+// then the figures (acceleration, residual, loop closure before/after, the wear
+// maps on one scale), Table 7, the parameters that differ between the
+// simulations, the provenance (engine, solver, measured data), and an appendix
+// with each study's full parameter list.
+//
 // Every output is written through QSaveFile and committed only when all of
 // them are complete: a failed or cancelled export leaves no partial file.
 //
 // Needs a QApplication (Qt Charts draws through QGraphicsScene); the CLI uses
-// QT_QPA_PLATFORM=offscreen when there is no display. Wear maps are rendered by
-// VTK off-screen, which needs an X display (Xvfb will do); without one the
-// report says "wear map rendering needs a display" and is written anyway.
+// QT_QPA_PLATFORM=offscreen when there is no display. The wear maps are drawn in
+// software (wear_render.h): no display is needed for any of it.
 #include <QString>
 #include <QStringList>
 
@@ -39,7 +45,7 @@ struct ReportOutcome {
   bool cancelled = false;
   QString error;        // a sentence for the user when !ok
   QStringList written;  // every file written
-  QStringList notes;    // what was left out and why (e.g. no display for the wear maps)
+  QStringList notes;    // what was left out and why (e.g. wear images not requested, a map that could not be drawn)
   int pdfPages = 0;
   qint64 reportId = 0;  // with storeInProject
 };

@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+
+#include <nlohmann/json.hpp>
 
 #include "db/comparison_store.h"
 #include "db/experiment_statistics.h"
 #include "ui/comparison_data.h"
+#include "ui/report/wear_render.h"
 #include "jw/version.h"
 
 namespace jw::report {
@@ -96,6 +100,26 @@ std::vector<Parameter> flattenStudy(const QByteArray& studyJson) {
   return out;
 }
 
+std::vector<ParameterRow> parameterTable(const std::vector<std::vector<Parameter>>& perStudy, bool onlyDiffering) {
+  const std::size_t n = perStudy.size();
+  std::map<QString, ParameterRow> byPath;  // sorted by path
+  for (std::size_t i = 0; i < n; ++i)
+    for (const Parameter& p : perStudy[i]) {
+      ParameterRow& r = byPath[p.path];
+      r.path = p.path;
+      if (r.unit.isEmpty()) r.unit = p.unit;
+      r.values.resize(n);
+      r.values[i] = p.value;
+    }
+  std::vector<ParameterRow> out;
+  for (auto& [path, r] : byPath) {
+    r.values.resize(n);
+    r.differs = std::any_of(r.values.begin(), r.values.end(), [&](const QString& v) { return v != r.values.front(); });
+    if (!onlyDiffering || r.differs) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 ReportData gatherReport(db::Project& p, qint64 comparisonId) {
   ReportData out;
   out.comparisonId = comparisonId;
@@ -105,6 +129,7 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
 
   qint64 experimentId = 0;
   QJsonObject stored;
+  QByteArray storedText;
   {
     QSqlQuery q(p.db());
     q.prepare(QStringLiteral(
@@ -113,7 +138,8 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     if (!q.exec() || !q.next()) throw db::DbError("no comparison " + std::to_string(comparisonId) + " in the project");
     out.comparisonName = q.value(0).toString();
     experimentId = q.value(1).toLongLong();
-    stored = QJsonDocument::fromJson(q.value(2).toString().toUtf8()).object();
+    storedText = q.value(2).toString().toUtf8();
+    stored = QJsonDocument::fromJson(storedText).object();
     out.comparisonCreated = q.value(3).toString();
     out.comparisonNotes = q.value(4).toString();
   }
@@ -123,12 +149,8 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
     SimulationPart s;
     s.info = db::loadSimulation(p, id);
     s.parameters = flattenStudy(s.info.study_json);
+    s.studyName = QJsonDocument::fromJson(s.info.study_json).object().value("name").toString();
     s.wearMaps = db::loadWearMaps(p, id);
-    for (const auto& m : s.wearMaps)
-      if (m.surface == "socket") {
-        s.quadrantMax_m = ui::quadrantMaxDepth_m(m);
-        break;
-      }
     out.simulations.push_back(std::move(s));
   }
   std::stable_sort(out.simulations.begin(), out.simulations.end(), [](const SimulationPart& a, const SimulationPart& b) {
@@ -142,9 +164,18 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
   const ui::ComparisonData shown = ui::buildComparison(p, sel);
   out.crankSpeed_rpm = shown.crankSpeed_rpm;
   out.notes << shown.notes;
+  // The socket map each simulation shows in the comparison (its quadrants computed there).
+  for (const ui::ShellWearMap& m : shown.shellMaps)
+    for (SimulationPart& s : out.simulations) {
+      if (s.info.id != m.simulationId) continue;
+      for (std::size_t i = 0; i < s.wearMaps.size() && s.socketMap < 0; ++i)
+        if (s.wearMaps[i].name == m.map.name && s.wearMaps[i].surface == m.map.surface) s.socketMap = static_cast<int>(i);
+      s.quadrantMax_m = m.quadrantMax_m;
+      s.maxDepth_m = maxDepth_m(m.map);
+    }
   const ui::SourceCurves* measuredCurve = nullptr;
   // Short legend labels: a printed legend has less room than the view's.
-  std::vector<QString> simLabels;
+  std::vector<const ui::SourceCurves*> simCurves;  // the residuals' simulations, in order
   for (const ui::SourceCurves& c : shown.sources) {
     QString label = c.label;
     if (c.kind == QLatin1String("experiment")) {
@@ -152,17 +183,21 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
       label = QObject::tr("Measured, %1 trials").arg(c.trialsAveraged);
     } else if (c.kind == QLatin1String("simulation")) {
       label = QObject::tr("Scheme %1 (sim %2)").arg(c.schemeKey).arg(c.id);
-      simLabels.push_back(QObject::tr("sim %1").arg(c.id));
+      simCurves.push_back(&c);
     }
     out.accel.push_back({label, c.kind, c.schemeKey, c.id, c.colour, c.dashed, c.angle_deg, c.accel_mps2,
                          c.accelSpread_mps2});
   }
   for (std::size_t k = 0; k < shown.residuals.size(); ++k) {  // one per simulation curve, in order
     const ui::ResidualCurve& r = shown.residuals[k];
-    const QString label = k < simLabels.size()
-                              ? (measuredCurve ? QObject::tr("measured − %1") : QObject::tr("%1 − reference")).arg(simLabels[k])
-                              : r.label;
-    out.residuals.push_back({label, QStringLiteral("residual"), {}, 0, r.colour, false, r.angle_deg, r.residual_mps2, {}});
+    const ui::SourceCurves* sim = k < simCurves.size() ? simCurves[k] : nullptr;
+    const QString simLabel = sim ? QObject::tr("sim %1").arg(sim->id) : QString();
+    const QString label =
+        sim ? (measuredCurve ? QObject::tr("measured − %1") : QObject::tr("%1 − reference")).arg(simLabel) : r.label;
+    Series res{label, QStringLiteral("residual"), sim ? sim->schemeKey : QString(), sim ? sim->id : 0, r.colour, false,
+               r.angle_deg, r.residual_mps2, {}};
+    res.rms_mps2 = signal::computeCurveStatistics(r.residual_mps2, nullptr).rms_mps2;
+    out.residuals.push_back(std::move(res));
   }
   std::vector<StatisticsRow> computed;
   for (const auto& r : shown.rows)
@@ -219,6 +254,19 @@ ReportData gatherReport(db::Project& p, qint64 comparisonId) {
   out.changes = signal::tableChanges(coreRows, out.referenceRig);
 
   out.loopClosure = findLoopClosure(stored);
+  // The before/after curves (core's format, read by core): a damaged block costs the charts, not the report.
+  if (!out.loopClosure.isEmpty()) {
+    try {
+      const nlohmann::json all = nlohmann::json::parse(storedText.toStdString());
+      const nlohmann::json* lc = nullptr;
+      if (all.contains("rms_before_mps2")) lc = &all;
+      for (const char* k : {"loop_closure", "explain"})
+        if (!lc && all.contains(k) && all[k].is_object() && all[k].contains("rms_before_mps2")) lc = &all[k];
+      if (lc && lc->contains("curves")) out.loopClosureCurves = analysis::LoopClosureCurves::fromJson((*lc)["curves"]);
+    } catch (const std::exception& e) {
+      out.notes << QObject::tr("the loop-closure curves could not be read: %1").arg(QString::fromStdString(e.what()));
+    }
+  }
   return out;
 }
 

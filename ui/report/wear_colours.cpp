@@ -18,23 +18,29 @@ constexpr unsigned kViridis[] = {0x440154, 0x482878, 0x3e4989, 0x31688e, 0x26828
 
 }  // namespace
 
+QRgb viridisRgb(double fraction) {
+  if (!std::isfinite(fraction)) return qRgb(160, 160, 160);
+  constexpr int last = static_cast<int>(std::size(kViridis)) - 1;
+  // Linear in RGB between the published samples (they are 1/9 apart: close enough).
+  const double x = std::clamp(fraction, 0.0, 1.0) * last;
+  const int k = std::min(static_cast<int>(std::floor(x)), last - 1);
+  const double f = x - k;
+  int rgb[3];
+  for (int c = 0; c < 3; ++c) {
+    const int shift = 16 - 8 * c;
+    const double a = (kViridis[k] >> shift) & 0xff, b = (kViridis[k + 1] >> shift) & 0xff;
+    rgb[c] = static_cast<int>(std::lround((1.0 - f) * a + f * b));
+  }
+  return qRgb(rgb[0], rgb[1], rgb[2]);
+}
+
 vtkSmartPointer<vtkLookupTable> makeViridisLookupTable(double lo, double hi) {
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   constexpr int n = 256;
-  constexpr int last = static_cast<int>(std::size(kViridis)) - 1;
   lut->SetNumberOfTableValues(n);
   for (int i = 0; i < n; ++i) {
-    // Linear in RGB between the published samples (they are 1/9 apart: close enough).
-    const double x = static_cast<double>(i) / (n - 1) * last;
-    const int k = std::min(static_cast<int>(std::floor(x)), last - 1);
-    const double f = x - k;
-    double rgb[3];
-    for (int c = 0; c < 3; ++c) {
-      const int shift = 16 - 8 * c;
-      const double a = (kViridis[k] >> shift) & 0xff, b = (kViridis[k + 1] >> shift) & 0xff;
-      rgb[c] = ((1.0 - f) * a + f * b) / 255.0;
-    }
-    lut->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+    const QRgb c = viridisRgb(static_cast<double>(i) / (n - 1));
+    lut->SetTableValue(i, qRed(c) / 255.0, qGreen(c) / 255.0, qBlue(c) / 255.0, 1.0);
   }
   lut->SetTableRange(lo, hi > lo ? hi : lo + 1.0);
   return lut;
