@@ -217,10 +217,12 @@ QImage renderUnwrappedMap(const results::WearMap& map, const WearImageOptions& o
   // Axes: ticks every 45 deg of psi and 30 deg of polar angle, names with units.
   p.setFont(fontOf(f));
   const QFontMetrics fm(p.font());
-  for (int k = 0; k <= 8; ++k) {
-    const QPointF t = at(45.0 * k, 180.0);
+  // Every 45 deg where the labels fit, else every 90 (the quadrant borders).
+  const int psiStep = plot.width() / 8.0 > 1.6 * fm.horizontalAdvance(QStringLiteral("360")) ? 45 : 90;
+  for (int k = 0; k * psiStep <= 360; ++k) {
+    const QPointF t = at(double(psiStep * k), 180.0);
     p.drawLine(t, t + QPointF(0, f * 0.35));
-    const QString label = QString::number(45 * k);
+    const QString label = QString::number(psiStep * k);
     p.drawText(QPointF(t.x() - fm.horizontalAdvance(label) / 2.0, t.y() + f * 0.45 + fm.ascent()), label);
   }
   for (int k = 0; k <= 6; ++k) {
@@ -229,16 +231,20 @@ QImage renderUnwrappedMap(const results::WearMap& map, const WearImageOptions& o
     const QString label = QString::number(30 * k);
     p.drawText(QPointF(t.x() - f * 0.5 - fm.horizontalAdvance(label), t.y() + fm.ascent() * 0.4), label);
   }
+  // The axis names in full where they fit, else short (the tooltip and the report's caption say the rest).
+  const QString xName = QObject::tr("ψ: azimuth about the socket x axis, from +y towards +z [deg]");
+  const QString yName = QObject::tr("polar angle from +x [deg]");
   p.drawText(QRectF(plot.left(), plot.bottom() + f * 0.5 + fm.height(), plot.width(), fm.height() * 1.3),
-             Qt::AlignHCenter | Qt::AlignTop, QObject::tr("ψ: azimuth about the socket x axis, from +y towards +z [deg]"));
+             Qt::AlignHCenter | Qt::AlignTop, fm.horizontalAdvance(xName) < plot.width() ? xName : QObject::tr("ψ about x [deg]"));
   p.save();
   p.translate(f * 0.3, plot.center().y());
   p.rotate(-90);
   p.drawText(QRectF(-plot.height() / 2.0, 0, plot.height(), fm.height() * 1.3), Qt::AlignHCenter | Qt::AlignTop,
-             QObject::tr("polar angle from +x [deg]"));
+             fm.horizontalAdvance(yName) < plot.height() ? yName : QObject::tr("from +x [deg]"));
   p.restore();
-  // The quadrant names over the plot.
-  for (int q = 0; q < kQuadrants; ++q)
+  // The quadrant names over the plot, where they fit.
+  const bool namesFit = plot.width() / 4.0 > 1.15 * fm.horizontalAdvance(quadrantName(3));
+  for (int q = 0; q < kQuadrants && namesFit; ++q)
     p.drawText(QRectF(at(90.0 * q, 0.0).x(), plot.top() - fm.height() * 1.25, plot.width() / 4.0, fm.height()),
                Qt::AlignCenter, quadrantName(q));
 
@@ -263,8 +269,13 @@ QImage renderUnwrappedMap(const results::WearMap& map, const WearImageOptions& o
       else drawDisc(p, QPointF(x, y), r, viridisRgb(0.6));
       x -= r + f * 0.9;
     };
-    if (anyMeasured) legend(QObject::tr("measured max (rig)"), false);
-    legend(QObject::tr("predicted max per quadrant"), true);
+    // Only where it leaves the title room (on a small panel the tooltip says it).
+    const double legendWidth = lm.horizontalAdvance(QObject::tr("predicted max per quadrant")) + 3.5 * f +
+                               (anyMeasured ? lm.horizontalAdvance(QObject::tr("measured max (rig)")) + 2.5 * f : 0.0);
+    if (plot.left() + tm.horizontalAdvance(o.title) + f + legendWidth < img.width()) {
+      if (anyMeasured) legend(QObject::tr("measured max (rig)"), false);
+      legend(QObject::tr("predicted max per quadrant"), true);
+    }
   }
 
   // Markers: the predicted maximum of each quadrant (a ring around it, so the map stays
