@@ -62,6 +62,7 @@
 #include "ui/comparison_view.h"
 #include "ui/experiment_form.h"
 #include "ui/import_dialog.h"
+#include "ui/item_actions.h"
 #include "ui/run_panel.h"
 #include "ui/study_form.h"
 #include "ui/sweep_view.h"
@@ -237,6 +238,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   projectLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   statusBar()->addPermanentWidget(projectLabel_);
 
+  itemActions_ = new ItemActions(this);
   buildMenus();
   resize(1440, 900);
   resizeDocks({treeDock}, {320}, Qt::Horizontal);
@@ -260,6 +262,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     const QModelIndex studyIdx = kind == ProjectTreeModel::StudyKind ? idx : idx.parent();
     const qint64 studyId = studyIdx.data(ProjectTreeModel::IdRole).toLongLong();
     try {
+      studyForm_->setEnabled(true);  // disabled while it showed a study since deleted
       studyForm_->setStudy(studyId, studyIdx.data().toString(), jw::db::loadStudyJson(session_->project(), studyId));
     } catch (const std::exception& e) {
       log_->append(QString::fromStdString(e.what()), LogPanel::Level::Error);
@@ -300,6 +303,8 @@ void MainWindow::buildMenus() {
                                        &MainWindow::saveAsDialog);
   saveAsAct->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
+  itemActions_->addFileEntries(file);
+  file->addSeparator();
   QAction* importAct = file->addAction(tr("&Import Measured Data…"), this, [this] { importDialog(); });
   importAct->setObjectName(QStringLiteral("importAction"));
   importAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
@@ -311,6 +316,8 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   QAction* quitAct = file->addAction(tr("&Quit"), this, &QWidget::close);
   quitAct->setShortcut(QKeySequence::Quit);
+
+  itemActions_->addEditEntries(menuBar()->addMenu(tr("&Edit")));
 
   QMenu* simMenu = menuBar()->addMenu(tr("&Simulation"));
   QAction* runAll = simMenu->addAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Run &All Schemes"), this,
@@ -393,6 +400,7 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
   }
   experimentForm_->setExperiment(nullptr, 0);  // it points into the session being replaced
   session_ = std::move(next);
+  itemActions_->projectChanged();  // undo steps of the old project's deletions go with it
   queue_->setProjectPath(session_->path());
   addRecentProject(session_->path());
   log_->append(existed ? tr("Opened project %1").arg(session_->path())
@@ -648,20 +656,44 @@ qint64 MainWindow::duplicateSchemeAsStudy(qint64 studyId, const QString& key) {
     const qint64 id = jw::db::addStudy(session_->project(), name, resolved,
                                        tr("scheme %1 of study %2, resolved, as a study of its own").arg(key).arg(studyId));
     log_->append(tr("Stored scheme %1 of study %2 as study %3 \"%4\"").arg(key).arg(studyId).arg(id).arg(name));
-    refreshTree();
-    // Select it in the tree: the form opens it, ready for the variant's edits.
-    QStandardItem* studies = treeModel_->item(0);
-    for (int r = 0; studies && r < studies->rowCount(); ++r)
-      if (studies->child(r)->data(ProjectTreeModel::KindRole).toInt() == ProjectTreeModel::StudyKind &&
-          studies->child(r)->data(ProjectTreeModel::IdRole).toLongLong() == id)
-        tree_->setCurrentIndex(studies->child(r)->index());
-    if (studyForm_->studyId() != id) studyForm_->setStudy(id, name, resolved);
-    if (auto* dock = findChild<QDockWidget*>(QStringLiteral("studyDock"))) dock->raise();
+    openStoredStudy(id);
     return id;
   } catch (const std::exception& e) {
     log_->append(tr("Cannot duplicate scheme %1: %2").arg(key, QString::fromStdString(e.what())), LogPanel::Level::Error);
     return 0;
   }
+}
+
+void MainWindow::openStoredStudy(qint64 id) {
+  if (!session_) return;
+  QString name = tr("study %1").arg(id);
+  for (const auto& s : jw::db::listItems(session_->project(), jw::db::ItemKind::Study))
+    if (s.id == id) name = s.name;
+  const QByteArray json = jw::db::loadStudyJson(session_->project(), id);
+  refreshTree();
+  // Select it in the tree: the form opens it, ready for edits.
+  selectTreeItem(ProjectTreeModel::StudyKind, id);
+  if (studyForm_->studyId() != id || !studyForm_->isEnabled()) {
+    studyForm_->setEnabled(true);
+    studyForm_->setStudy(id, name, json);
+  }
+  if (auto* dock = findChild<QDockWidget*>(QStringLiteral("studyDock"))) dock->raise();
+}
+
+bool MainWindow::selectTreeItem(int treeKind, qint64 id) {
+  for (int g = 0; g < treeModel_->rowCount(); ++g) {
+    QStandardItem* group = treeModel_->item(g);
+    for (int r = 0; r < group->rowCount(); ++r) {
+      QStandardItem* it = group->child(r);
+      if (it->data(ProjectTreeModel::KindRole).toInt() == treeKind &&
+          it->data(ProjectTreeModel::IdRole).toLongLong() == id) {
+        tree_->setCurrentIndex(it->index());
+        tree_->scrollTo(it->index());
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool MainWindow::waitForComparison(int timeout_ms) {
@@ -1068,6 +1100,7 @@ void MainWindow::treeContextMenu(const QPoint& pos) {
       setSelection(s);
     });
   }
+  itemActions_->addContextEntries(menu, idx);
   if (!menu.isEmpty()) menu.exec(tree_->viewport()->mapToGlobal(pos));
 }
 

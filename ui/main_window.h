@@ -1,7 +1,8 @@
 #pragma once
 // The workbench window: project tree (left dock), the comparison view and the 3D
 // wear-map view side by side (centre), runs, log and progress (bottom docks),
-// File/Simulation/View/Help menus and a status bar.
+// File/Edit/Simulation/View/Help menus and a status bar. New, import, export,
+// rename and delete of project items are in ui/item_actions.
 #include <QMainWindow>
 #include <QThreadPool>
 
@@ -26,6 +27,7 @@ namespace jw::ui {
 class AccelerationChart;
 class ComparisonView;
 class ExperimentForm;
+class ItemActions;
 class LogPanel;
 class ProjectSession;
 struct ProjectOutline;
@@ -107,6 +109,8 @@ class MainWindow : public QMainWindow {
   // The centre: the comparison (splitter with the 3D view) and the sweep view on tabs.
   QTabWidget* centralTabs() const { return centralTabs_; }
   SweepView* sweepView() const { return sweepView_; }
+  // File > New Study / Import Study / Export Study, Rename, Delete and the undo of deletions.
+  ItemActions* itemActions() const { return itemActions_; }
   // Shows stored sweep `sweepId` in the sweep view; read off the GUI thread, sweepShown() when drawn.
   void showSweep(qint64 sweepId);
   // Stores scheme `schemeKey` of study `studyId`, resolved (base + patch, no schemes), as a
@@ -115,6 +119,9 @@ class MainWindow : public QMainWindow {
   qint64 duplicateSchemeAsStudy(qint64 studyId, const QString& schemeKey);
   // Re-reads the project tree now (after an edit made here, which the tree shows at once).
   void refreshTree();
+  // Refreshes the tree, selects stored study `studyId` in it and opens it in the Study
+  // dock (a new, imported or duplicated study). Throws db::DbError if it is not stored.
+  void openStoredStudy(qint64 studyId);
   // Re-reads the project tree on a worker and shows it when read (after a run: the GUI
   // thread never waits on the database while runs store their results).
   void refreshTreeLater();
@@ -139,7 +146,10 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
 
  private:
+  friend class ItemActions;  // the item actions are the window's, kept in their own file
   void buildMenus();
+  // Makes the tree's item of `treeKind` (ProjectTreeModel::Kind) and `id` current; false if not shown.
+  bool selectTreeItem(int treeKind, qint64 id);
   int enqueue(qint64 studyId, const QString& schemeKey, int cycles, double wearHours);  // runScheme, predictWear
   void rebuildRecentMenu();
   void showProject();
@@ -169,6 +179,7 @@ class MainWindow : public QMainWindow {
   StudyForm* studyForm_ = nullptr;
   ExperimentForm* experimentForm_ = nullptr;
   QDockWidget* experimentDock_ = nullptr;
+  ItemActions* itemActions_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* projectLabel_ = nullptr;
   ComparisonSelection selection_;

@@ -14,8 +14,11 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/study/rssp_geometry.h"
+#include "core/study/rssp_geometry_edit.h"
 #include "core/study/study.h"
 
 namespace jw::ui {
@@ -62,8 +65,33 @@ void StudyForm::build() {
   struct Group {
     QString title;
     std::vector<Field> fields;
+    bool geometry = false;
   };
   std::vector<Group> groups;
+  // The rig's own dimensions (docs/model.md, "Frame, bodies, joints"): each
+  // edit re-assembles the R-S-S-P (points A-D, body positions and frames)
+  // through study::withRsspGeometry; x is the guide by the frame's definition.
+  Group geo{tr("Rig geometry"), {}, true};
+  for (const char* c : {"x", "y", "z"})
+    geo.fields.push_back(num(QStringLiteral("geometry/crank_pivot_%1_m").arg(QLatin1String(c)), "geometry.crank_pivot",
+                             tr("crank pivot A %1").arg(QLatin1String(c)), "mm", 1e3));
+  geo.fields.push_back(num("geometry/crank_length_m", "geometry.crank_length", tr("crank length AB"), "mm", 1e3));
+  geo.fields.push_back(num("geometry/rod_length_m", "geometry.rod_length", tr("rod length BC"), "mm", 1e3));
+  {
+    Field dir = num("geometry/guide_direction", "geometry.guide_direction", tr("guide direction"), "–");
+    dir.readOnly = true;
+    geo.fields.push_back(dir);
+  }
+  geo.fields.push_back(num("geometry/guide_y_m", "geometry.guide", tr("guide point y"), "mm", 1e3));
+  geo.fields.push_back(num("geometry/guide_z_m", "geometry.guide", tr("guide point z"), "mm", 1e3));
+  geo.fields.push_back(num("geometry/initial_angle_deg", "geometry.initial_angle", tr("initial crank angle"), "deg"));
+  geo.fields.push_back(num("/joints/C/ball_radius_m", "joints.C.ball_radius_m", tr("ball radius R1"), "mm", 1e3));
+  // The study format's sensor sits at its body's centre of mass: body and axis, no position.
+  geo.fields.push_back(choice("/sensor/body", "sensor.body", tr("sensor body"), {"slider", "rod", "crank"}));
+  for (int k = 0; k < 3; ++k)
+    geo.fields.push_back(num(QStringLiteral("/sensor/axis/%1").arg(k), "sensor.axis",
+                             tr("sensor axis %1").arg(QLatin1Char("xyz"[k])), "–"));
+  groups.push_back(geo);
   Group mech{tr("Mechanism"), {}};
   for (const char* b : {"crank", "rod", "slider"}) {
     const QString B = QString::fromLatin1(b);
@@ -75,8 +103,7 @@ void StudyForm::build() {
   }
   groups.push_back(mech);
   groups.push_back({tr("Clearance joint C"),
-                    {num("/joints/C/ball_radius_m", "joints.C.ball_radius_m", tr("ball radius R1"), "mm", 1e3),
-                     num("/joints/C/radial_clearance_m", "joints.C.radial_clearance_m", tr("radial clearance c"), "mm", 1e3),
+                    {num("/joints/C/radial_clearance_m", "joints.C.radial_clearance_m", tr("radial clearance c"), "mm", 1e3),
                      choice("/joints/C/ball_material", "joints.C.ball_material", tr("ball material"), {"steel", "ptfe"}),
                      choice("/joints/C/shell_material", "joints.C.shell_material", tr("shell material"), {"steel", "ptfe"}),
                      num("/joints/C/substrate_thickness_m", "joints.C.substrate_thickness_m", tr("shell substrate l_s"), "mm", 1e3),
@@ -132,6 +159,10 @@ void StudyForm::build() {
         f.edit = new QLineEdit;
         f.edit->setObjectName(ptr);
         f.edit->setToolTip(f.dotted);
+        if (f.readOnly) {
+          f.edit->setReadOnly(true);
+          f.edit->setToolTip(tr("The guide is world x: the frame is defined by it (docs/model.md)."));
+        }
         h->addWidget(f.edit, 1);
         connect(f.edit, &QLineEdit::editingFinished, this, [this, ptr] {
           Field* fl = field(ptr);
@@ -161,6 +192,14 @@ void StudyForm::build() {
       v->addWidget(f.error);
       form->addRow(f.label, row);
       fields_.push_back(f);
+    }
+    if (g.geometry) {
+      closure_ = new QLabel;
+      closure_->setObjectName(QStringLiteral("rigGeometryClosure"));
+      closure_->setWordWrap(true);
+      closure_->setToolTip(tr("Largest distance of joints B and C from where the closed form of this geometry puts "
+                              "them at the initial crank angle"));
+      form->addRow(tr("closure error"), closure_);
     }
     innerLayout->addWidget(box);
   }
@@ -253,11 +292,60 @@ QString StudyForm::fieldError(const QString& p) const {
   return f && !f->error->isHidden() ? f->error->text() : QString();
 }
 
+QString StudyForm::closureText() const { return closure_ ? closure_->text() : QString(); }
+
 void StudyForm::showValues() {
   for (Field& f : fields_) showValue(f);
+  if (!closure_) return;
+  try {
+    const double e_m = study::rsspClosureError_m(json_);
+    closure_->setText(tr("%1 mm at the initial crank angle").arg(QString::number(e_m * 1e3, 'g', 3)));
+  } catch (const std::exception& e) {
+    closure_->setText(tr("not an R-S-S-P the geometry fields describe: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+void StudyForm::showGeometryValue(Field& f) {
+  QString text;
+  bool ok = true;
+  if (f.pointer == QLatin1String("geometry/guide_direction")) {
+    const json::json_pointer a("/joints/D/axis");
+    if (json_.contains(a) && json_.at(a).is_array() && json_.at(a).size() == 3) {
+      QStringList c;
+      for (const json& v : json_.at(a)) c << (v.is_number() ? QString::number(v.get<double>(), 'g', 6) : QStringLiteral("?"));
+      text = c.join(QStringLiteral(", "));
+    }
+  } else {
+    try {
+      const rssp::RsspGeometry g = study::readRsspGeometry(json_);
+      const QString key = f.pointer.mid(9);  // after "geometry/"
+      double v = 0.0;
+      if (key == QLatin1String("crank_pivot_x_m")) v = g.crank_pivot_x_m;
+      else if (key == QLatin1String("crank_pivot_y_m")) v = g.crank_pivot_y_m;
+      else if (key == QLatin1String("crank_pivot_z_m")) v = g.crank_pivot_z_m;
+      else if (key == QLatin1String("crank_length_m")) v = g.crank_length_m;
+      else if (key == QLatin1String("rod_length_m")) v = g.rod_length_m;
+      else if (key == QLatin1String("guide_y_m")) v = g.guide_offset_y_m;
+      else if (key == QLatin1String("guide_z_m")) v = g.guide_offset_z_m;
+      else if (key == QLatin1String("initial_angle_deg")) {
+        const json::json_pointer d("/driver/initial_angle_deg");
+        v = json_.contains(d) && json_.at(d).is_number() ? json_.at(d).get<double>() : 0.0;
+      }
+      text = QString::number(v * f.scale, 'g', 8);
+    } catch (const std::exception&) {
+      ok = false;  // not an R-S-S-P: the closure line says why
+    }
+  }
+  f.edit->setText(text);
+  f.edit->setModified(false);
+  f.edit->setEnabled(ok);
 }
 
 void StudyForm::showValue(Field& f) {
+  if (isGeometry(f.pointer)) {
+    showGeometryValue(f);
+    return;
+  }
   const json::json_pointer ptr(f.pointer.toStdString());
   const bool has = json_.contains(ptr) && !json_.at(ptr).is_null();
   if (f.combo) {
@@ -304,6 +392,10 @@ bool StudyForm::editField(const QString& pointer, const QString& text) {
   Field* f = field(pointer);
   if (!f || studyId_ == 0) return false;
   clearErrors();
+  if (f->readOnly) {
+    refuseAt(*f, tr("the guide is world x: the study's frame is defined by it (move the guide with its point y, z)"));
+    return false;
+  }
   json value;
   if (f->combo) {
     if (f->pointer == QLatin1String("/joints/C/coating/material")) {
@@ -339,6 +431,7 @@ bool StudyForm::editField(const QString& pointer, const QString& text) {
       showValue(*f);
       return false;
     }
+    if (isGeometry(f->pointer)) return commitGeometry(*f, shown / f->scale);
     if (f->integer) {
       if (shown != std::floor(shown)) {
         f->error->setText(tr("must be a whole number"));
@@ -379,8 +472,66 @@ bool StudyForm::commit(Field& f, const json& value) {
   return true;
 }
 
+void StudyForm::refuseAt(Field& f, const QString& why) {
+  f.error->setText(why);
+  f.error->show();
+  showValue(f);  // the refused value stays out
+  status_->setText(tr("Refused: %1").arg(why));
+}
+
+bool StudyForm::commitGeometry(Field& f, double value) {
+  rssp::RsspGeometry g;
+  try {
+    g = study::readRsspGeometry(json_);
+  } catch (const std::exception& e) {
+    refuseAt(f, QString::fromStdString(e.what()));
+    return false;
+  }
+  const json::json_pointer d("/driver/initial_angle_deg");
+  double initial_deg = json_.contains(d) && json_.at(d).is_number() ? json_.at(d).get<double>() : 0.0;
+  const QString key = f.pointer.mid(9);  // after "geometry/"
+  double* target = nullptr;
+  if (key == QLatin1String("crank_pivot_x_m")) target = &g.crank_pivot_x_m;
+  else if (key == QLatin1String("crank_pivot_y_m")) target = &g.crank_pivot_y_m;
+  else if (key == QLatin1String("crank_pivot_z_m")) target = &g.crank_pivot_z_m;
+  else if (key == QLatin1String("crank_length_m")) target = &g.crank_length_m;
+  else if (key == QLatin1String("rod_length_m")) target = &g.rod_length_m;
+  else if (key == QLatin1String("guide_y_m")) target = &g.guide_offset_y_m;
+  else if (key == QLatin1String("guide_z_m")) target = &g.guide_offset_z_m;
+  else if (key == QLatin1String("initial_angle_deg")) target = &initial_deg;  // the closed form's curve stays
+  if (!target) return false;
+  // Unchanged (to rounding of the shown units): nothing to re-assemble.
+  if (std::abs(*target - value) <= 1e-15 * std::max(1.0, std::abs(value))) {
+    showValue(f);
+    return true;
+  }
+  *target = value;
+  json candidate;
+  try {
+    candidate = study::withRsspGeometry(json_, g, initial_deg);
+  } catch (const std::exception& e) {  // cannot assemble: the reason, at the field
+    refuseAt(f, QString::fromStdString(e.what()));
+    return false;
+  }
+  if (candidate == json_) {
+    showValue(f);
+    return true;
+  }
+  // Also every scheme must build (the load-time assembly check among the rest).
+  if (const auto [where, why] = validate(candidate); !why.isEmpty()) {
+    refuseAt(f, why);
+    return false;
+  }
+  // The whole document is the command's value: one geometry edit moves many points.
+  undo_->push(new SetFieldCommand(this, QString(), json_, candidate,
+                                  tr("%1 = %2 %3").arg(f.label, QString::number(value * f.scale, 'g', 8), f.unit)));
+  status_->setText(tr("%1 edits (undo with Ctrl+Z)").arg(undo_->count()));
+  return true;
+}
+
 void StudyForm::setValue(const QString& pointer, const json& value) {
-  json_[json::json_pointer(pointer.toStdString())] = value;
+  if (pointer.isEmpty()) json_ = value;  // a geometry edit: the whole document
+  else json_[json::json_pointer(pointer.toStdString())] = value;
   clearErrors();
   showValues();
 }

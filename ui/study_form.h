@@ -1,6 +1,9 @@
 #pragma once
-// The study form: mechanism (masses, inertias), clearance joint (ball radius,
-// clearance, coating material and thickness), materials, contact and friction
+// The study form: rig geometry (crank pivot, crank and rod lengths, guide,
+// initial crank angle, ball radius, sensor; an edit re-assembles the whole
+// R-S-S-P through study::withRsspGeometry, core/study/rssp_geometry_edit.h),
+// mechanism (masses, inertias), clearance joint (clearance, coating material
+// and thickness), materials, contact and friction
 // models, driver speed and solver settings, each with its unit. An edit is checked
 // by core's study reader (the base study and every scheme are built); a refused
 // value stays out and the reader's message is shown at the field it names. Every
@@ -33,10 +36,14 @@ class StudyForm : public QWidget {
   QUndoStack* undoStack() const { return undo_; }
 
   // Test hooks: the editor and error label of the field at JSON pointer `pointer`
-  // (e.g. "/joints/C/radial_clearance_m").
+  // (e.g. "/joints/C/radial_clearance_m"), or of a rig geometry field
+  // ("geometry/crank_length_m", "geometry/rod_length_m", "geometry/crank_pivot_{x,y,z}_m",
+  // "geometry/guide_{y,z}_m", "geometry/initial_angle_deg"; "geometry/guide_direction" is read-only).
   QLineEdit* lineEdit(const QString& pointer) const;
   QComboBox* comboBox(const QString& pointer) const;
   QString fieldError(const QString& pointer) const;
+  // The read-only closure error line of the rig geometry group.
+  QString closureText() const;
   // Applies `text` to the field as if typed and confirmed; false if refused.
   bool editField(const QString& pointer, const QString& text);
 
@@ -51,6 +58,7 @@ class StudyForm : public QWidget {
     double scale = 1.0;  // shown = stored * scale
     bool integer = false;
     QStringList choices;  // combo box when not empty ("" = null)
+    bool readOnly = false;
     QLineEdit* edit = nullptr;
     QComboBox* combo = nullptr;
     QLabel* error = nullptr;
@@ -64,6 +72,11 @@ class StudyForm : public QWidget {
   // Validates `candidate`; empty if fine, else (field pointer or "", message).
   std::pair<QString, QString> validate(const nlohmann::json& candidate) const;
   bool commit(Field& f, const nlohmann::json& value);
+  // A rig geometry field ("geometry/..."): the value in m or deg, applied through withRsspGeometry.
+  static bool isGeometry(const QString& pointer) { return pointer.startsWith(QLatin1String("geometry/")); }
+  bool commitGeometry(Field& f, double value);
+  void showGeometryValue(Field& f);
+  void refuseAt(Field& f, const QString& why);
   void setValue(const QString& pointer, const nlohmann::json& value);  // no validation (undo/redo)
   void clearErrors();
 
@@ -74,6 +87,7 @@ class StudyForm : public QWidget {
   QUndoStack* undo_ = nullptr;
   QLabel* title_ = nullptr;
   QLabel* status_ = nullptr;
+  QLabel* closure_ = nullptr;  // rig geometry: the assembly residual at the initial angle
   QPushButton* store_ = nullptr;
 };
 

@@ -95,7 +95,9 @@ rssp::RsspGeometry readGeometry(const json& s) {
   // yB - yA = -r sin(phi0), zB - zA = r cos(phi0): the assembly pose's angle; the
   // reported angle there is the driver's initial angle.
   const double phi0_rad = std::atan2(-(B[1] - A[1]), B[2] - A[2]);
-  g.crank_angle_offset_rad = phi0_rad - initialAngle_rad(s);
+  // In [-pi, pi]: the same rig whatever whole turns the initial angle carries
+  // (a driver starting at 200 deg must not read back an offset of -360 deg).
+  g.crank_angle_offset_rad = std::remainder(phi0_rad - initialAngle_rad(s), 2.0 * std::numbers::pi);
   return g;
 }
 

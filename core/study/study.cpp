@@ -1,8 +1,10 @@
 #include "core/study/study.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -202,6 +204,84 @@ mb::ClearanceJoint readClearanceJoint(const mb::Model& model, const Node& mats, 
   return cj;
 }
 
+
+std::string fmtPoint(const Vec3& p) { return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + ")"; }
+
+// An R-S-S-P (docs/model.md: A revolute ground-crank, B spherical crank-rod, C
+// rod-slider, D prismatic ground-slider) must assemble and turn: the engine
+// takes every joint point as given, so a C off the guide or a rod too short
+// for part of the revolution would otherwise only show as a run that stops
+// ("diverged or too stiff") where the crank pin leaves the rod's reach.
+// Studies of another topology are not concerned. Tolerance: 1e-6 m, as
+// withRsspGeometry (core/study/rssp_geometry_edit.h).
+void checkRsspAssembly(const mb::Model& model) {
+  constexpr double kTol_m = 1e-6;
+  auto find = [&](const char* name) -> const mb::Joint* {
+    for (const auto& j : model.joints)
+      if (j.name == name) return &j;
+    return nullptr;
+  };
+  auto other = [](const mb::Joint& j, int body) { return j.body_i == body ? j.body_j : j.body_j == body ? j.body_i : -3; };
+  const mb::Joint *A = find("A"), *B = find("B"), *D = find("D");
+  if (!A || !B || !D || A->type != mb::JointType::Revolute || B->type != mb::JointType::Spherical ||
+      D->type != mb::JointType::Prismatic)
+    return;
+  const int crank = other(*A, mb::kGround), rod = crank >= 0 ? other(*B, crank) : -3, slider = other(*D, mb::kGround);
+  if (crank < 0 || rod < 0 || slider < 0 || rod == slider || crank == slider) return;
+  // C: an ideal or clearance spherical joint, or a universal one, between rod and slider.
+  std::optional<Vec3> C;
+  auto links = [&](int a, int b) { return (a == rod && b == slider) || (a == slider && b == rod); };
+  if (const mb::Joint* c = find("C"); c && c->type != mb::JointType::Prismatic && c->type != mb::JointType::Fixed &&
+                                      links(c->body_i, c->body_j))
+    C = c->p_joint_W;
+  for (const auto& cj : model.clearance_joints)
+    if (cj.name == "C" && links(cj.ball_body, cj.socket_body)) C = cj.p_centre_W;
+  if (!C) return;
+
+  // C on the guide line of D (the slider's centre runs on its guide).
+  const Vec3 e = D->axis_W.normalized();
+  const Vec3 rel = *C - D->p_joint_W;
+  const double off_m = (rel - rel.dot(e) * e).norm();
+  if (off_m > kTol_m)
+    fail("joints.C", "joint C " + fmtPoint(*C) + " m is " + fmt(off_m * 1e3) + " mm off the guide line of joint D (through " +
+                         fmtPoint(D->p_joint_W) + " m along " + fmtPoint(e) + "): the mechanism cannot assemble");
+
+  // Driven round a full revolution, the crank pin B stays within the rod's reach of the guide line.
+  if (!model.driver || model.driver->joint < 0 || &model.joints[model.driver->joint] != A) return;
+  const Vec3 a = A->axis_W.normalized();
+  const Vec3 u = B->p_joint_W - A->p_joint_W;
+  const Vec3 w = u.dot(a) * a, p = u - w, q = a.cross(p);  // B(t) = A + w + p cos t + q sin t
+  const double L = (*C - B->p_joint_W).norm();
+  auto toGuide_m = [&](double t) {
+    const Vec3 r = A->p_joint_W + w + p * std::cos(t) + q * std::sin(t) - D->p_joint_W;
+    return (r - r.dot(e) * e).norm();
+  };
+  // The distance is smooth in t (a second-order trigonometric polynomial when
+  // squared): a grid finds the farthest bracket, a golden-section search refines it.
+  constexpr int kGrid = 720;
+  const double h = 2.0 * std::numbers::pi / kGrid;
+  int best = 0;
+  for (int k = 1; k < kGrid; ++k)
+    if (toGuide_m(k * h) > toGuide_m(best * h)) best = k;
+  double lo = (best - 1) * h, hi = (best + 1) * h;
+  const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 80; ++it) {
+    const double m1 = hi - gr * (hi - lo), m2 = lo + gr * (hi - lo);
+    if (toGuide_m(m1) < toGuide_m(m2)) lo = m1;
+    else hi = m2;
+  }
+  const double tFar = 0.5 * (lo + hi), dFar = std::max(toGuide_m(tFar), toGuide_m(best * h));
+  if (L - dFar < kTol_m) {
+    // The crank angle the study reports there: the driver's, initial at the assembly pose (sign: joint A's sense).
+    const double sense = A->body_i == mb::kGround ? 1.0 : -1.0;
+    double deg = std::fmod((model.driver->initial_angle_rad + sense * tFar) / kDeg, 360.0);
+    if (deg < 0.0) deg += 360.0;
+    fail("joints.B", "the rod from joint B to joint C is " + fmt(L * 1e3) + " mm long, " +
+                         (L < dFar ? fmt((dFar - L) * 1e3) + " mm shorter than" : "not more than 0.001 mm longer than") +
+                         " the " + fmt(dFar * 1e3) + " mm from the crank pin to the guide line of joint D at crank angle " +
+                         fmt(std::round(deg * 10.0) / 10.0) + " deg: the mechanism cannot turn a full revolution");
+  }
+}
 }  // namespace
 
 json parseStudyJson(const std::string& text, const std::string& sourceName) {
@@ -506,6 +586,7 @@ Study buildStudy(const json& doc, std::optional<int> scheme) {
   } catch (const std::invalid_argument& e) {
     throw StudyError(std::string("joints: ") + e.what());
   }
+  checkRsspAssembly(model);
   return st;
 }
 

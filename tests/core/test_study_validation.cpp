@@ -3,6 +3,7 @@
 // whose message carries the field's path.
 #include <QtTest>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -144,6 +145,61 @@ class TestStudyValidation : public QObject {
     } catch (const study::StudyError& e) {
       const std::string m = e.what();
       QVERIFY2(contains(m, "bad.json:4:3") || contains(m, "bad.json:4:4") || contains(m, "bad.json:4:5"), m.c_str());
+    }
+  }
+
+  // The load-time assembly check (an R-S-S-P must assemble and turn): the
+  // engine takes every joint point as given, so these used to run until the
+  // integrator gave up ("diverged or too stiff").
+  void jointCOffTheGuideIsRefusedNamingTheJoints() {
+    json doc = referenceDoc();
+    doc["joints"]["C"]["point_m"] = {0.2, 0.0, 0.01};  // 10 mm above the guide line through D = (0, 0, 0) along x
+    doc["bodies"]["slider"]["position_m"] = {0.2, 0.0, 0.01};
+    for (int scheme : {0, 2}) {
+      const std::string m = errorOf(doc, scheme);
+      QVERIFY2(contains(m, "joints.C: joint C (0.2, 0, 0.01) m is 10 mm off the guide line of joint D"), m.c_str());
+      QVERIFY2(contains(m, "cannot assemble"), m.c_str());
+    }
+    // Within the 1e-6 m tolerance: accepted (rounding of a written point).
+    doc = referenceDoc();
+    doc["joints"]["C"]["point_m"] = {0.2, 0.0, 5e-7};
+    QVERIFY2(errorOf(doc).empty(), errorOf(doc).c_str());
+  }
+
+  void rodTooShortForAFullRevolutionIsRefusedNamingTheJoints() {
+    // C moved along the guide so that the rod B-C is 0.23 m long: enough at the
+    // start (B = (0, 0.10, 0.20) is sqrt(0.05) = 0.2236 m from the guide), not at
+    // the farthest crank pin, hypot(0.10, 0.12) + 0.08 = 0.236205 m away at
+    // 360 - atan(0.10 / 0.12) = 320.2 deg.
+    json doc = referenceDoc();
+    const double xC = std::sqrt(0.23 * 0.23 - 0.05);
+    doc["joints"]["C"]["point_m"] = {xC, 0.0, 0.0};
+    doc["bodies"]["slider"]["position_m"] = {xC, 0.0, 0.0};
+    const std::string m = errorOf(doc);
+    QVERIFY2(contains(m, "joints.B: the rod from joint B to joint C is 230 mm long"), m.c_str());
+    QVERIFY2(contains(m, "than the 236.205 mm from the crank pin to the guide line of joint D at crank angle 320.2 deg"),
+             m.c_str());
+    QVERIFY2(contains(m, "full revolution"), m.c_str());
+    // The same rig free (no driver): the crank need not turn round, not refused by this check.
+    doc.erase("driver");
+    doc["solver"]["duration_s"] = 0.1;
+    QVERIFY2(errorOf(doc).empty(), errorOf(doc).c_str());
+  }
+
+  void everyShippedStudyStillBuilds() {
+    for (const std::string& path : {std::string(JW_SOURCE_DIR) + "/resources/studies/rssp-reference.json",
+                                    std::string(JW_SOURCE_DIR) + "/resources/studies/rssp-blank.json",
+                                    std::string(JW_SOURCE_DIR) + "/resources/studies/iftomm-spatial-slider-crank.json",
+                                    std::string(JW_SOURCE_DIR) + "/tests/data/rig-b-scheme2-steady-cycle/study.json"}) {
+      const json doc = study::parseStudyJson([&] {
+        std::ifstream in(path);
+        std::ostringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+      }(), path);
+      QVERIFY2(errorOf(doc, std::nullopt).empty(), (path + ": " + errorOf(doc, std::nullopt)).c_str());
+      for (const auto& s : study::listSchemes(doc))
+        QVERIFY2(errorOf(doc, s.id).empty(), (path + ": " + errorOf(doc, s.id)).c_str());
     }
   }
 

@@ -1,6 +1,6 @@
 // The cycle jump against cycle-by-cycle integration of the wear loop: 500 crank
-// cycles of Scheme 2 with the wear coefficient scaled up 1000 times (so the
-// shell wears micrometres, as many as 500,000 cycles at the default
+// cycles of Scheme 2 with a wear coefficient of 5e-13 m^2/N, 42 times the default (so the
+// shell wears micrometres, as many as 21,000 cycles at the default
 // coefficient, and the worn shell acts back on the dynamics). Cycle by cycle
 // updates the shell after every simulated cycle, carrying the state on; the
 // cycle jump simulates a few tens of cycles. The maximum depth must agree within
@@ -27,7 +27,7 @@ class TestWearCycleJump : public QObject {
     o.cycles = 500;
     o.mesh_nodes = 98304;
     o.sample_rate_hz = 2000.0;
-    o.wear_coefficient_scale = 1000.0;
+    o.wear_coefficient_m2_per_N = 5e-13;  // explicit: independent of the study's calibrated default
     auto t0 = std::chrono::steady_clock::now();
     const wear::WearResult jump = wear::predictWear(st, o);
     const double wallJump = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

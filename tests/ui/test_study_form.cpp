@@ -2,6 +2,7 @@
 // undo and redo restore the values; a refused value stays out and the reader's
 // message is shown at the field it names; the edited copy is stored as a new study.
 #include <QApplication>
+#include <QLabel>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -14,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/study/rssp_geometry.h"
 #include "db/project_items.h"
 #include "db/study_store.h"
 #include "ui/gl_format.h"
@@ -30,6 +32,7 @@ class TestStudyForm : public QObject {
   void invalidValueIsRefusedAtTheNamedField();
   void storeAsNewStudy();
   void duplicateSchemeThenAddTheCoatingGivesScheme3();
+  void rigGeometryBuildsTheOtherRig();
 
  private:
   QTemporaryDir dir_;
@@ -189,6 +192,87 @@ void TestStudyForm::duplicateSchemeThenAddTheCoatingGivesScheme3() {
   QCOMPARE(variant.at(nlohmann::json::json_pointer("/joints/C/coating/material")).get<std::string>(), std::string("ptfe"));
   QTest::qWait(100);
   QVERIFY(w_->grab().save("screenshots/study_form_scheme3_variant.png"));
+}
+
+// Issue 18: a user's own R-S-S-P (crank 70 mm, rod 280 mm, crank pivot (0, 90, 110) mm,
+// 50 r/min, clearance 0.20 mm) entered in the dock's rig geometry fields, not as JSON: the
+// stored study's geometry (read back by core's reader) is that rig, a rod too short to
+// assemble is refused at its field with the reason and stores nothing, undo restores all.
+void TestStudyForm::rigGeometryBuildsTheOtherRig() {
+  const QByteArray before = form()->studyJson();
+  const int n0 = form()->undoStack()->count();
+  QVERIFY(form()->lineEdit("geometry/crank_length_m"));
+  // The reference rig's drawing, in mm (docs/model.md).
+  QCOMPARE(form()->lineEdit("geometry/crank_length_m")->text(), QStringLiteral("80"));
+  QCOMPARE(form()->lineEdit("geometry/rod_length_m")->text(), QStringLiteral("300"));
+  QCOMPARE(form()->lineEdit("geometry/crank_pivot_y_m")->text(), QStringLiteral("100"));
+  QCOMPARE(form()->lineEdit("geometry/crank_pivot_z_m")->text(), QStringLiteral("120"));
+  QCOMPARE(form()->lineEdit("geometry/guide_direction")->text(), QStringLiteral("1, 0, 0"));
+  QVERIFY(form()->closureText().contains("mm"));
+
+  // Typed like a user for one field, the others through the same path.
+  QLineEdit* y = form()->lineEdit("geometry/crank_pivot_y_m");
+  y->setFocus();
+  y->selectAll();
+  QTest::keyClicks(y, "90");
+  QTest::keyClick(y, Qt::Key_Return);
+  QCOMPARE(form()->undoStack()->count(), n0 + 1);
+  QVERIFY(form()->editField("geometry/crank_pivot_z_m", "110"));
+  QVERIFY(form()->editField("geometry/crank_length_m", "70"));
+  QVERIFY(form()->editField("geometry/rod_length_m", "280"));
+  QVERIFY(form()->editField("/driver/speed_rpm", "50"));
+  QVERIFY(form()->editField("/joints/C/radial_clearance_m", "0.20"));
+  QCOMPARE(form()->undoStack()->count(), n0 + 6);
+
+  nlohmann::json s = nlohmann::json::parse(form()->studyJson().toStdString());
+  const jw::rssp::RsspGeometry g = jw::study::readRsspGeometry(s);
+  QVERIFY(std::abs(g.crank_pivot_x_m) < 1e-12);
+  QVERIFY(std::abs(g.crank_pivot_y_m - 0.09) < 1e-12);
+  QVERIFY(std::abs(g.crank_pivot_z_m - 0.11) < 1e-12);
+  QVERIFY(std::abs(g.crank_length_m - 0.07) < 1e-12);
+  QVERIFY(std::abs(g.rod_length_m - 0.28) < 1e-12);
+  QVERIFY(std::abs(g.guide_offset_y_m) < 1e-12 && std::abs(g.guide_offset_z_m) < 1e-12);
+  QVERIFY(std::abs(g.crank_angle_offset_rad) < 1e-12);
+  // By hand: C on the guide at x = sqrt(L^2 - yB^2 - zB^2), B = (0, 0.09, 0.18); slider and rod centre follow.
+  const double xC = std::sqrt(0.28 * 0.28 - 0.09 * 0.09 - 0.18 * 0.18);
+  QVERIFY(std::abs(at(form()->studyJson(), "/joints/C/point_m/0") - xC) < 1e-12);
+  QVERIFY(std::abs(at(form()->studyJson(), "/bodies/slider/position_m/0") - xC) < 1e-12);
+  QVERIFY(std::abs(at(form()->studyJson(), "/bodies/rod/position_m/0") - 0.5 * xC) < 1e-12);
+  QCOMPARE(at(form()->studyJson(), "/driver/speed_rpm"), 50.0);
+  QVERIFY(std::abs(at(form()->studyJson(), "/joints/C/radial_clearance_m") - 2e-4) < 1e-15);
+  QCOMPARE(form()->lineEdit("geometry/crank_length_m")->text(), QStringLiteral("70"));
+  QVERIFY2(form()->closureText().contains("mm at the initial crank angle"), qPrintable(form()->closureText()));
+
+  // A rod that cannot reach the guide: refused at its field with the reason, nothing stored.
+  const QByteArray good = form()->studyJson();
+  QVERIFY(!form()->editField("geometry/rod_length_m", "50"));
+  QVERIFY2(form()->fieldError("geometry/rod_length_m").contains("rod length 0.05 m is shorter than"),
+           qPrintable(form()->fieldError("geometry/rod_length_m")));
+  QVERIFY(form()->fieldError("geometry/rod_length_m").contains("cannot assemble"));
+  QCOMPARE(form()->studyJson(), good);
+  QCOMPARE(form()->undoStack()->count(), n0 + 6);
+  QCOMPARE(form()->lineEdit("geometry/rod_length_m")->text(), QStringLiteral("280"));
+  // The guide direction is the frame's x: not editable.
+  QVERIFY(!form()->editField("geometry/guide_direction", "0"));
+  QCOMPARE(form()->studyJson(), good);
+
+  // The initial crank angle: the crank assembled at 30 deg, the geometry (its closed form) unchanged.
+  QVERIFY(form()->editField("geometry/initial_angle_deg", "30"));
+  QCOMPARE(at(form()->studyJson(), "/driver/initial_angle_deg"), 30.0);
+  const double phi = 30.0 * 3.14159265358979323846 / 180.0;
+  QVERIFY(std::abs(at(form()->studyJson(), "/joints/B/point_m/1") - (0.09 - 0.07 * std::sin(phi))) < 1e-12);
+  QVERIFY(std::abs(at(form()->studyJson(), "/joints/B/point_m/2") - (0.11 + 0.07 * std::cos(phi))) < 1e-12);
+  s = nlohmann::json::parse(form()->studyJson().toStdString());
+  QVERIFY(std::abs(jw::study::readRsspGeometry(s).crank_angle_offset_rad) < 1e-12);
+  QTest::qWait(100);
+  QVERIFY(w_->findChild<QDockWidget*>("studyDock")->grab().save("screenshots/study_form_geometry.png"));
+
+  // Undo restores the study as it was, edit by edit.
+  for (int k = 0; k < 7; ++k) form()->undoStack()->undo();
+  QCOMPARE(form()->undoStack()->index(), n0);
+  QCOMPARE(form()->studyJson(), before);
+  QCOMPARE(form()->lineEdit("geometry/crank_length_m")->text(), QStringLiteral("80"));
+  QCOMPARE(form()->lineEdit("geometry/initial_angle_deg")->text(), QStringLiteral("0"));
 }
 
 int main(int argc, char** argv) {
