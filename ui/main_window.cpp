@@ -65,6 +65,7 @@
 #include "ui/item_actions.h"
 #include "ui/run_panel.h"
 #include "ui/study_form.h"
+#include "ui/sweep_launcher.h"
 #include "ui/sweep_view.h"
 #include "ui/log_panel.h"
 #include "ui/project_session.h"
@@ -329,6 +330,9 @@ void MainWindow::buildMenus() {
   simMenu->addSeparator();
   simMenu->addAction(tr("&Save Comparison…"), comparison_, &ComparisonView::saveComparisonRequested);
   simMenu->addAction(tr("&Zoom 120–240°"), comparison_, &ComparisonView::zoomToDeadCentreRange);
+  // Sweeps set up and run here, stored as the CLI stores them (ui/sweep_launcher).
+  simMenu->addSeparator();
+  (new SweepLauncher(this))->addMenuEntries(simMenu);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
@@ -1023,8 +1027,16 @@ void MainWindow::importDialog(const QStringList& given) {
     files = QFileDialog::getOpenFileNames(this, tr("Import Measured Data"), dialogFolder(),
                                           tr("Rig data (*.csv *.txt *.mat);;All files (*)"));
   if (files.isEmpty()) return;
-  ImportDialog dialog(files, this);
-  if (dialog.exec() == QDialog::Accepted) importFiles(files);
+  // The dialog parses and stores on a worker (its own connection); here only the tree is refreshed.
+  ImportDialog dialog(files, this, session_->path());
+  if (dialog.exec() != QDialog::Accepted) return;
+  const auto& report = dialog.report();
+  for (const QString& n : report.notes) log_->append(n);
+  log_->append(tr("Imported %1 trials and %2 wear measurements").arg(report.trials).arg(report.wear_measurements));
+  ComparisonSelection s = selection_;
+  if (!report.experiment_ids.empty()) s.experimentId = report.experiment_ids.front();
+  refreshTree();
+  setSelection(s);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
@@ -1100,6 +1112,7 @@ void MainWindow::treeContextMenu(const QPoint& pos) {
       setSelection(s);
     });
   }
+  if (auto* sweeps = findChild<SweepLauncher*>()) sweeps->addContextEntries(menu, idx);
   itemActions_->addContextEntries(menu, idx);
   if (!menu.isEmpty()) menu.exec(tree_->viewport()->mapToGlobal(pos));
 }

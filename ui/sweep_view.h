@@ -83,3 +83,4 @@ class SweepView : public QWidget {
 };
 
 }  // namespace jw::ui
+

@@ -40,6 +40,7 @@ std::string readTextFile(const std::string& path, const ReadOptions& options) {
     }
     throw ParseError(path, line, column, "the file is not text (NUL byte)");
   }
+  if (options.rewrite_text) options.rewrite_text(text, path);
   return text;
 }
 

@@ -32,6 +32,10 @@ using ProgressFn = std::function<bool(double fraction_done)>;
 struct ReadOptions {
   std::uint64_t max_file_bytes = 4ull << 30;  // files larger than this are refused (memory limit)
   ProgressFn progress;                        // may be empty
+  // Called by readTextFile on the text it read, before any parsing: the import
+  // dialog renames the header cells of files mapped by hand (core/io/column_mapping.h).
+  // May throw (a ParseError, or Cancelled). May be empty.
+  std::function<void(std::string& text, const std::string& path)> rewrite_text;
 };
 
 // Reads a whole file, refusing a missing, empty, too large or non-text (NUL
