@@ -189,7 +189,9 @@ void TestRuns::cancelStopsWithinASecondAndStoresNothing() {
   QVERIFY(sim > 0);
   // Partial curves stream in while the run goes.
   QTRY_VERIFY_WITH_TIMEOUT(w.comparisonView()->liveSamplesReceived(sim) > 2000, 20000);
-  QVERIFY(w.comparisonView()->livePointCount(sim) > 20);  // drawn: one point per degree of the current cycle
+  // Drawn: one point per degree of the current cycle (waited for: a poll just after a new
+  // revolution began sees only its first points).
+  QTRY_VERIFY_WITH_TIMEOUT(w.comparisonView()->livePointCount(sim) > 20, 5000);
   QCOMPARE(jw::db::loadSimulation(w.session()->project(), sim).status, QStringLiteral("running"));
   QTRY_VERIFY_WITH_TIMEOUT(w.runQueue()->job(row).remaining_s > 0, 5000);  // an estimate of the time left
   QVERIFY(w.grab().save("screenshots/run_streaming.png"));
