@@ -36,6 +36,7 @@ class TestDemoProject : public QObject {
     t.start();
     demo_ = createDemoProject(path_);
     seconds_ = t.elapsed() / 1000.0;
+    // Reported, not asserted: speed is for benchmarks (a timed test fails on a loaded or sanitizer build).
     qInfo() << "createDemoProject took" << seconds_ << "s";
   }
 
@@ -129,11 +130,6 @@ class TestDemoProject : public QObject {
       QVERIFY(!st.value("table_text").toString().isEmpty());
       QVERIFY(st.value("view").isObject());
     }
-  }
-
-  void quickEnoughForFirstStart() {
-    // Measured, and reported; a loaded 2-core machine gets a generous bound.
-    QVERIFY2(seconds_ < 30.0, qPrintable(QString::number(seconds_)));
   }
 };
 
