@@ -9,7 +9,7 @@ add_test(NAME xvfb_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/xvfb-fixture.sh st
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
-# The loop-closure tests on the clearance schemes (1 and 2) take about a
+# The loop-closure tests on the clearance schemes (1 and 2) and the variations take about a
 # minute each: they run in the default suite with the label "long"; the
 # sanitizer build (many times slower) does not build them.
 
@@ -19,7 +19,7 @@ function(jw_add_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   foreach(src ${sources})
     get_filename_component(stem ${src} NAME_WE)
-    if(JW_SANITIZE AND stem MATCHES "^test_analysis_scheme[12]")
+    if(JW_SANITIZE AND stem MATCHES "^test_analysis_(scheme[12]|variations)")
       continue()
     endif()
     set(name ${folder}_${stem})
@@ -32,7 +32,7 @@ function(jw_add_tests folder)
     set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900)
-    if(stem MATCHES "^test_analysis_scheme[12]")
+    if(stem MATCHES "^test_analysis_(scheme[12]|variations)")
       set_tests_properties(${name} PROPERTIES LABELS long)
     endif()
     if(folder STREQUAL "ui" OR stem MATCHES "_gui$")
