@@ -1004,13 +1004,7 @@ void MainWindow::exportReportDialog(qint64 comparisonId) {
 bool MainWindow::importFiles(const QStringList& files, QString* error) {
   if (!session_) return false;
   try {
-    const auto report = jw::db::importMeasuredFiles(session_->project(), files);
-    for (const QString& n : report.notes) log_->append(n);
-    log_->append(tr("Imported %1 trials and %2 wear measurements").arg(report.trials).arg(report.wear_measurements));
-    ComparisonSelection s = selection_;
-    if (!report.experiment_ids.empty()) s.experimentId = report.experiment_ids.front();
-    refreshTree();
-    setSelection(s);
+    showImported(jw::db::importMeasuredFiles(session_->project(), files));
     return true;
   } catch (const std::exception& e) {
     const QString why = QString::fromStdString(e.what());
@@ -1030,7 +1024,11 @@ void MainWindow::importDialog(const QStringList& given) {
   // The dialog parses and stores on a worker (its own connection); here only the tree is refreshed.
   ImportDialog dialog(files, this, session_->path());
   if (dialog.exec() != QDialog::Accepted) return;
-  const auto& report = dialog.report();
+  showImported(dialog.report());
+}
+
+// What an import stored: its notes in the log, the tree refreshed, its first experiment shown.
+void MainWindow::showImported(const jw::db::ImportReport& report) {
   for (const QString& n : report.notes) log_->append(n);
   log_->append(tr("Imported %1 trials and %2 wear measurements").arg(report.trials).arg(report.wear_measurements));
   ComparisonSelection s = selection_;

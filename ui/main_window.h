@@ -22,6 +22,10 @@ class QTabWidget;
 class QStandardItem;
 class QTreeView;
 
+namespace jw::db {
+struct ImportReport;
+}
+
 namespace jw::ui {
 
 class AccelerationChart;
@@ -131,6 +135,7 @@ class MainWindow : public QMainWindow {
   void openProjectDialog();
   void saveAsDialog();
   void importDialog(const QStringList& files = {});
+  void showImported(const jw::db::ImportReport& report);
   void exportReportDialog(qint64 comparisonId = 0);  // 0: the current comparison
   void about();
 
