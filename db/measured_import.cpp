@@ -75,8 +75,14 @@ struct ExperimentKey {
 
 ImportReport importMeasuredFiles(Project& project, const QStringList& files, const ImportOptions& options) {
   if (files.isEmpty()) throw DbError("no files to import");
+  auto stopIfCancelled = [&] {
+    if (options.cancelled && options.cancelled()) throw io::Cancelled();
+  };
   std::vector<Parsed> parsed;
-  for (const QString& f : files) parsed.push_back(parseFile(f, options.read));  // throws before any write
+  for (const QString& f : files) {
+    stopIfCancelled();
+    parsed.push_back(parseFile(f, options.read));  // throws before any write
+  }
 
   ImportReport report;
   QSqlDatabase d = project.db();
@@ -165,6 +171,9 @@ ImportReport importMeasuredFiles(Project& project, const QStringList& files, con
                           .arg(QString::fromStdString(w->file), regions ? "regions" : "height map")
                           .arg(w->max_depth_m);
     }
+    // A cancel that came while the rows were written: thrown here, the transaction rolls back.
+    if (options.read.progress && !options.read.progress(1.0)) throw io::Cancelled();
+    stopIfCancelled();
   });
   return report;
 }

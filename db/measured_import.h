@@ -3,7 +3,9 @@
 // and wear-measurement tables/height maps (docs/measured-data.md).
 // All files of one call are parsed first; if any is bad, nothing is stored
 // and the ParseError (file, line, column, reason) is thrown. Otherwise every
-// file is written in one transaction.
+// file is written in one transaction. A cancel (read.progress returning false,
+// or `cancelled` true) throws io::Cancelled with nothing stored, also when it
+// comes after the last file is parsed: it is checked again right before the commit.
 //
 // Grouping: time-series files with the same "rig" and "scheme" metadata become
 // one experiment, each file's trials its trials. A wear file joins the
@@ -11,6 +13,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <vector>
 
 #include "core/io/read_options.h"
@@ -21,6 +24,9 @@ namespace jw::db {
 struct ImportOptions {
   io::ReadOptions read;      // memory limit and progress/cancel (progress is per file)
   QString experiment_name;   // "" = "<rig> scheme <scheme>" or the first file's name
+  // Polled between files and right before the commit (reading progress comes only every
+  // 65536 rows); true: cancel. May be empty.
+  std::function<bool()> cancelled;
 };
 
 struct ImportReport {

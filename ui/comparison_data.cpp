@@ -16,6 +16,7 @@
 #include "core/rssp/rssp_closed_form.h"
 #include "core/sim/result_channels.h"
 #include "core/study/rssp_geometry.h"
+#include "core/study/paper_rig.h"
 #include "db/experiment_statistics.h"
 #include "db/project_items.h"
 
@@ -125,7 +126,8 @@ std::array<double, 4> measuredQuadrantDepths_m(db::Project& p, qint64 experiment
 }
 
 bool isReferenceStudy(const QByteArray& studyJson) {
-  return QJsonDocument::fromJson(studyJson).object().value("name").toString() == QLatin1String("RSSP reference platform");
+  const auto j = nlohmann::json::parse(studyJson.begin(), studyJson.end(), nullptr, /*allow_exceptions=*/false);
+  return !j.is_discarded() && study::isPaperRig(j);
 }
 
 namespace {

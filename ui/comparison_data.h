@@ -86,8 +86,8 @@ std::array<double, 4> quadrantMaxDepth_m(const results::WearMap& map);
 // The quadrant depths of an experiment's "regions" wear measurements (NaN where none).
 std::array<double, 4> measuredQuadrantDepths_m(db::Project& project, qint64 experimentId, QString* sourceFile = nullptr);
 
-// Whether a study JSON is the paper's rig: the reference study's name
-// (resources/studies/rssp-reference.json, the study of a new project).
+// Whether a study JSON is the paper's rig: its geometry and crank speed
+// (study::isPaperRig, core/study/paper_rig.h), not its name.
 bool isReferenceStudy(const QByteArray& studyJson);
 
 // Table 7 as CSV (header, rows, change rows; change rows name what they compare, and

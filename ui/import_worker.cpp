@@ -106,6 +106,7 @@ ImportOutcome importWithMappings(const QString& projectPath, const QStringList& 
       if (progress) progress((std::max(file, 0) + f) / n);
       return !*cancel;
     };
+    opts.cancelled = [&] { return cancel->load(); };  // also right before the commit
     out.report = db::importMeasuredFiles(*project, files, opts);
     out.ok = true;
     if (progress) progress(1.0);

@@ -281,12 +281,14 @@ bool ItemActions::rename(db::ItemKind kind, qint64 id, const QString& name, QStr
 // A run writes its results into its simulation row: deleting the row (or its study)
 // under a queued or running job would leave the job writing into nothing.
 void ItemActions::refuseWhileRunning(db::ItemKind kind, qint64 id) const {
-  if (kind != db::ItemKind::Study && kind != db::ItemKind::Simulation) return;
+  if (kind != db::ItemKind::Study && kind != db::ItemKind::Simulation && kind != db::ItemKind::Sweep) return;
   const RunQueue* q = w_->queue_;
   for (int r = 0; q && r < q->count(); ++r) {
     const RunJob& j = q->job(r);
     if (j.state != RunState::Queued && j.state != RunState::Running) continue;
-    bool busy = j.simulationId == 0;  // still being stored: its study is not known yet
+    // 0: still being stored (its study is not known yet), or a sweep run, which stores its simulation last.
+    bool busy = j.simulationId == 0;
+    if (kind == db::ItemKind::Sweep) busy = static_cast<bool>(j.task);  // a sweep run writes into its sweep's rows
     if (!busy && kind == db::ItemKind::Simulation) busy = j.simulationId == id;
     if (!busy && kind == db::ItemKind::Study) {
       try {
@@ -364,9 +366,9 @@ void ItemActions::forgetDeleted(const db::DeleteTicket& t) {
   const auto comparisons = deletedIds(t, db::ItemKind::Comparison);
   const auto sweeps = deletedIds(t, db::ItemKind::Sweep);
   for (qint64 id : simulations) w.simulationSchemes_.erase(id);
-  // The form has no empty state: disabled until a study is selected again (its
-  // edited copy cannot be stored as a variant of a study that is gone).
-  if (studies.count(w.studyForm_->studyId())) w.studyForm_->setEnabled(false);
+  // Emptied until a study is selected again (its edited copy cannot be stored as a
+  // variant of a study that is gone).
+  if (studies.count(w.studyForm_->studyId())) w.studyForm_->clear();
   if (experiments.count(w.experimentForm_->experimentId())) w.experimentForm_->setExperiment(nullptr, 0);
   if (sweeps.count(w.sweepView_->table().sweep_id)) w.sweepView_->setTable({});
 

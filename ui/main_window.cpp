@@ -68,6 +68,7 @@
 #include "ui/sweep_launcher.h"
 #include "ui/sweep_view.h"
 #include "ui/log_panel.h"
+#include "ui/mechanism_view.h"
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
 #include "ui/recent_projects.h"
@@ -134,7 +135,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter_->setObjectName(QStringLiteral("centralSplitter"));
   splitter_->setChildrenCollapsible(false);
   splitter_->addWidget(comparison_);
-  splitter_->addWidget(wearPanel_);
+  // The wear map and the mechanism share the chart's right-hand side as tabs: each needs the height.
+  mechanismView_ = new MechanismView;
+  mechanismView_->setObjectName(QStringLiteral("mechanismView"));
+  auto* sideTabs = new QTabWidget;
+  sideTabs->setObjectName(QStringLiteral("wearMechanismTabs"));
+  sideTabs->setDocumentMode(true);
+  sideTabs->addTab(wearPanel_, tr("Wear map"));
+  sideTabs->addTab(mechanismView_, tr("Mechanism"));
+  splitter_->addWidget(sideTabs);
   splitter_->setStretchFactor(0, 3);
   splitter_->setStretchFactor(1, 2);
   sweepView_ = new SweepView;
@@ -234,6 +243,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(comparison_->accelerationChart(), &AccelerationChart::angleRangeChanged, this, [this] { saveViewSettings(); });
   connect(comparison_->tabs(), &QTabWidget::currentChanged, this, [this] { saveViewSettings(); });
+  // The mechanism and the chart cursor show one crank angle (the view's setter emits nothing: no loop).
+  connect(accelerationChart(), &AccelerationChart::cursorMoved, mechanismView_, &MechanismView::setCrankAngle);
+  connect(mechanismView_, &MechanismView::crankAngleChanged, accelerationChart(), &AccelerationChart::setCursorAngle);
+  connect(studyForm_, &StudyForm::studyChanged, this, [this] {
+    if (studyForm_->studyId() == 0) return;
+    const auto study = nlohmann::json::parse(studyForm_->studyJson().toStdString(), nullptr, /*allow_exceptions=*/false);
+    if (study.is_discarded()) return;
+    mechanismView_->setStudy(study);
+    if (session_) mechanismView_->showLatestRun(session_->path(), selection_.simulationIds, studyForm_->studyId());
+  });
 
   projectLabel_ = new QLabel;
   projectLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -403,6 +422,7 @@ bool MainWindow::openProject(const QString& path, bool createIfMissing, QString*
     return false;
   }
   experimentForm_->setExperiment(nullptr, 0);  // it points into the session being replaced
+  studyForm_->clear();  // a study of the project being closed
   session_ = std::move(next);
   itemActions_->projectChanged();  // undo steps of the old project's deletions go with it
   queue_->setProjectPath(session_->path());
@@ -567,6 +587,8 @@ void MainWindow::setSelection(const ComparisonSelection& s) {
 
 void MainWindow::refreshComparison() {
   if (!session_) return;
+  // The mechanism view animates the latest selected run of the study in the Study dock.
+  mechanismView_->showLatestRun(session_->path(), selection_.simulationIds, studyForm_->studyId());
   // Built on a worker with its own connection (reading and resampling stored runs and
   // building the 3D scene take time); the newest request wins and only drawing happens
   // on the GUI thread.
@@ -602,8 +624,21 @@ void MainWindow::refreshComparison() {
     try {
       auto project = jw::db::Project::open(path);
       b.data = buildComparison(*project, sel);
+      // The title names the study of the curves: the first shown finished run's (whose
+      // geometry and speed the comparison uses), else the project's first study.
       const auto studies = jw::db::listItems(*project, jw::db::ItemKind::Study);
-      if (!studies.empty()) b.studyName = studies.front().name;
+      qint64 shownStudy = studies.empty() ? 0 : studies.front().id;
+      for (qint64 id : sel.simulationIds) {
+        try {
+          const auto info = jw::db::loadSimulation(*project, id);
+          if (info.status != QLatin1String("done")) continue;
+          shownStudy = info.study_id;
+          break;
+        } catch (const std::exception&) {
+        }
+      }
+      for (const auto& s : studies)
+        if (s.id == shownStudy) b.studyName = s.name;
     } catch (const std::exception& e) {
       b.data = ComparisonData();
       b.data.notes << QObject::tr("Cannot build the comparison: %1").arg(QString::fromStdString(e.what()));

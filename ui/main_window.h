@@ -33,6 +33,7 @@ class ComparisonView;
 class ExperimentForm;
 class ItemActions;
 class LogPanel;
+class MechanismView;
 class ProjectSession;
 struct ProjectOutline;
 class ProjectTreeModel;
@@ -104,6 +105,7 @@ class MainWindow : public QMainWindow {
   ComparisonView* comparisonView() const { return comparison_; }
   VtkView* shellView() const { return shellView_; }
   WearPanel* wearPanel() const { return wearPanel_; }
+  MechanismView* mechanismView() const { return mechanismView_; }
   QTreeView* projectTree() const { return tree_; }
   LogPanel* logPanel() const { return log_; }
   RunQueue* runQueue() const { return queue_; }
@@ -178,6 +180,7 @@ class MainWindow : public QMainWindow {
   ComparisonView* comparison_ = nullptr;
   VtkView* shellView_ = nullptr;  // inside wearPanel_
   WearPanel* wearPanel_ = nullptr;
+  MechanismView* mechanismView_ = nullptr;  // a tab beside the wear map
   LogPanel* log_ = nullptr;
   RunQueue* queue_ = nullptr;
   RunPanel* runPanel_ = nullptr;

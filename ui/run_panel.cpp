@@ -13,6 +13,13 @@
 
 namespace jw::ui {
 
+namespace {
+// A task job (a sweep run) has no simulation of its own until it stored one.
+QString jobTitle(const RunJob& j) {
+  return j.simulationId ? QStringLiteral("#%1  %2").arg(j.simulationId).arg(j.name) : j.name;
+}
+}  // namespace
+
 RunPanel::RunPanel(RunQueue* queue, QWidget* parent) : QWidget(parent), queue_(queue) {
   table_ = new QTableWidget(0, 6);
   table_->setObjectName(QStringLiteral("runTable"));
@@ -71,7 +78,7 @@ void RunPanel::rebuild() {
 void RunPanel::addRow(int row) {
   table_->insertRow(row);
   const RunJob& j = queue_->job(row);
-  auto* name = new QTableWidgetItem(QStringLiteral("#%1  %2").arg(j.simulationId).arg(j.name));
+  auto* name = new QTableWidgetItem(jobTitle(j));
   name->setForeground(schemeColour(j.schemeKey));
   table_->setItem(row, NameColumn, name);
   table_->setItem(row, StateColumn, new QTableWidgetItem);
@@ -90,7 +97,7 @@ void RunPanel::addRow(int row) {
 void RunPanel::updateRow(int row) {
   if (row < 0 || row >= table_->rowCount()) return;
   const RunJob& j = queue_->job(row);
-  table_->item(row, NameColumn)->setText(QStringLiteral("#%1  %2").arg(j.simulationId).arg(j.name));
+  table_->item(row, NameColumn)->setText(jobTitle(j));
   table_->item(row, StateColumn)->setText(toString(j.state));
   if (auto* bar = qobject_cast<QProgressBar*>(table_->cellWidget(row, ProgressColumn))) {
     // QProgressBar::setValue repaints at once (repaint(), not update()): one synchronous

@@ -39,22 +39,28 @@ RunState fromDb(db::SimulationStatus s) {
   return RunState::Failed;
 }
 
-// The worker: its own Project connection, the engine with a progress/cancel callback.
-void runWorker(QPromise<void>& promise, QString path, qint64 simulationId, std::shared_ptr<JobShared> shared) {
-  shared->started = true;
-  // Workers yield to the GUI thread: a nicer thread (Linux nice applies per thread).
+// Workers yield to the GUI thread: a nicer thread (Linux nice applies per thread).
+void niceThisThread() {
   static thread_local bool niced = false;
   if (!niced) {
     setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
     niced = true;
   }
-  auto finish = [&](RunState st, const QString& msg) {
-    {
-      std::lock_guard lock(shared->mutex);
-      shared->message = msg;
-    }
-    shared->finalState = static_cast<int>(st);
-  };
+}
+
+void finishJob(JobShared& shared, RunState st, const QString& msg) {
+  {
+    std::lock_guard lock(shared.mutex);
+    shared.message = msg;
+  }
+  shared.finalState = static_cast<int>(st);
+}
+
+// The worker: its own Project connection, the engine with a progress/cancel callback.
+void runWorker(QPromise<void>& promise, QString path, qint64 simulationId, std::shared_ptr<JobShared> shared) {
+  shared->started = true;
+  niceThisThread();
+  auto finish = [&](RunState st, const QString& msg) { finishJob(*shared, st, msg); };
   try {
     auto project = db::Project::open(path);
     if (shared->cancel || promise.isCanceled()) {
@@ -81,6 +87,22 @@ void runWorker(QPromise<void>& promise, QString path, qint64 simulationId, std::
     finish(fromDb(out.status), out.message);
   } catch (const std::exception& e) {
     finish(RunState::Failed, QString::fromStdString(e.what()));
+  }
+}
+
+// A task job's worker: what the task returns is the job's end.
+void runTaskWorker(QPromise<void>& promise, QString path, JobTask task, std::shared_ptr<JobShared> shared) {
+  shared->started = true;
+  niceThisThread();
+  if (shared->cancel || promise.isCanceled()) {
+    finishJob(*shared, RunState::Cancelled, QObject::tr("cancelled before it started"));
+    return;
+  }
+  try {
+    const TaskEnd end = task(path, *shared);
+    finishJob(*shared, end.state, end.message);
+  } catch (const std::exception& e) {
+    finishJob(*shared, RunState::Failed, QString::fromStdString(e.what()));
   }
 }
 
@@ -111,6 +133,13 @@ void RunQueue::setProjectPath(const QString& path) {
   clearFinished();
 }
 
+int RunQueue::addJob(RunJob j) {
+  j.handle = nextHandle_++;
+  if (!j.shared) j.shared = std::make_shared<JobShared>();
+  jobs_.push_back(std::move(j));
+  return static_cast<int>(jobs_.size()) - 1;
+}
+
 int RunQueue::enqueue(qint64 simulationId, const QString& name, const QString& schemeKey) {
   RunJob j;
   j.simulationId = simulationId;
@@ -118,9 +147,18 @@ int RunQueue::enqueue(qint64 simulationId, const QString& name, const QString& s
   j.schemeKey = schemeKey;
   j.shared = std::make_shared<JobShared>();
   j.shared->simulationId = simulationId;
-  const int row = static_cast<int>(jobs_.size());
-  j.handle = row;
-  jobs_.push_back(std::move(j));
+  const int row = addJob(std::move(j));
+  emit jobAdded(row);
+  startRun(row);
+  return row;
+}
+
+int RunQueue::enqueueTask(const QString& name, JobTask task, JobEnded ended) {
+  RunJob j;
+  j.name = name;
+  j.task = std::move(task);
+  j.ended = std::move(ended);
+  const int row = addJob(std::move(j));
   emit jobAdded(row);
   startRun(row);
   return row;
@@ -130,14 +168,14 @@ int RunQueue::enqueueScheme(qint64 studyId, const QString& schemeKey, const QStr
   RunJob j;
   j.name = name;
   j.schemeKey = schemeKey;
-  j.shared = std::make_shared<JobShared>();
-  const int row = static_cast<int>(jobs_.size());
-  j.handle = row;
-  jobs_.push_back(std::move(j));
+  const int row = addJob(std::move(j));
+  const int handle = jobs_.back().handle;
   auto* storeWatcher = new QFutureWatcher<QString>(this);
-  connect(storeWatcher, &QFutureWatcherBase::finished, this, [this, storeWatcher, row] {
+  connect(storeWatcher, &QFutureWatcherBase::finished, this, [this, storeWatcher, handle] {
     storeWatcher->deleteLater();
     const QString error = storeWatcher->result();
+    const int row = rowOfHandle(handle);
+    if (row < 0) return;
     RunJob& job = jobs_[static_cast<size_t>(row)];
     job.simulationId = job.shared->simulationId.load();
     if (!error.isEmpty() || job.simulationId == 0) {
@@ -171,8 +209,18 @@ int RunQueue::enqueueScheme(qint64 studyId, const QString& schemeKey, const QStr
 void RunQueue::startRun(int row) {
   RunJob& job = jobs_[static_cast<size_t>(row)];
   job.watcher = new QFutureWatcher<void>(this);
-  connect(job.watcher, &QFutureWatcherBase::finished, this, [this, row] { onWatcherFinished(row); });
-  job.watcher->setFuture(QtConcurrent::run(&pool_, runWorker, path_, job.simulationId, job.shared));
+  const int handle = job.handle;
+  connect(job.watcher, &QFutureWatcherBase::finished, this, [this, handle] { onWatcherFinished(handle); });
+  if (job.task)
+    job.watcher->setFuture(QtConcurrent::run(&pool_, runTaskWorker, path_, job.task, job.shared));
+  else
+    job.watcher->setFuture(QtConcurrent::run(&pool_, runWorker, path_, job.simulationId, job.shared));
+}
+
+int RunQueue::rowOfHandle(int handle) const {
+  for (size_t i = 0; i < jobs_.size(); ++i)
+    if (jobs_[i].handle == handle) return static_cast<int>(i);
+  return -1;
 }
 
 int RunQueue::rowOf(qint64 simulationId) const {
@@ -254,10 +302,14 @@ void RunQueue::poll() {
   }
 }
 
-void RunQueue::onWatcherFinished(int row) {
+void RunQueue::onWatcherFinished(int handle) {
+  const int row = rowOfHandle(handle);
+  if (row < 0) return;
   RunJob& j = jobs_[static_cast<size_t>(row)];
   const int fs = j.shared->finalState.load();
-  if (fs < 0) {
+  if (fs < 0 && j.task) {
+    j.state = RunState::Cancelled;  // never ran: a task stores nothing before it starts
+  } else if (fs < 0) {
     // The worker never ran (the pool dropped it): nothing was stored but "queued".
     try {
       auto project = db::Project::open(path_);
@@ -276,6 +328,16 @@ void RunQueue::onWatcherFinished(int row) {
     j.remaining_s = 0.0;
   }
   if (j.clock.isValid()) j.elapsed_s = j.clock.elapsed() / 1000.0;
+  if (j.task) {
+    j.simulationId = j.shared->simulationId.load();
+    // Copied first: `ended` may queue more jobs, which moves jobs_.
+    const JobEnded ended = j.ended;
+    const RunState state = j.state;
+    const QString message = j.message;
+    emit jobChanged(row);
+    if (ended) ended(state, message);
+    return;
+  }
   emit jobChanged(row);
   emit jobFinished(row, j.simulationId, j.state);
 }

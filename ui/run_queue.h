@@ -7,6 +7,9 @@
 //
 // The GUI thread never waits on a worker: it polls each job's shared state (fraction,
 // state, new samples) from a timer, and learns of the end through QFutureWatcher.
+//
+// A task job (enqueueTask) runs a callable instead of a stored simulation, on the same
+// pool with the same cancel and progress (a sweep run, ui/sweep_launcher).
 #include <QElapsedTimer>
 #include <QFuture>
 #include <QFutureWatcher>
@@ -15,6 +18,7 @@
 #include <QThreadPool>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -42,8 +46,19 @@ struct JobShared {
   LiveSamples live;
 };
 
+// How a task job ended: Done or Failed with what it stored, Cancelled with nothing stored.
+struct TaskEnd {
+  RunState state = RunState::Failed;
+  QString message;
+};
+// Runs on a worker with the project file's path; polls shared.cancel, sets shared.permille
+// (and shared.simulationId once it stored one). May throw: the job fails.
+using JobTask = std::function<TaskEnd(const QString& projectPath, JobShared& shared)>;
+// Told on the GUI thread how a task job ended (Cancelled too when it never ran).
+using JobEnded = std::function<void(RunState state, const QString& message)>;
+
 struct RunJob {
-  int handle = 0;
+  int handle = 0;  // unique in the queue; rows move when finished jobs are cleared
   qint64 simulationId = 0;
   QString name;
   QString schemeKey;
@@ -56,6 +71,8 @@ struct RunJob {
   QElapsedTimer clock;  // from the first progress report
   QFutureWatcher<void>* watcher = nullptr;
   size_t samplesTaken = 0;  // live samples the GUI has already taken
+  JobTask task;    // set: a task job, not a stored simulation
+  JobEnded ended;  // a task job's end, on the GUI thread
 };
 
 class RunQueue : public QObject {
@@ -72,6 +89,9 @@ class RunQueue : public QObject {
   // job's simulationId is 0 until the row is stored.
   // wearHours > 0: the run also predicts the shell's wear over that many hours and stores its wear map.
   int enqueueScheme(qint64 studyId, const QString& schemeKey, const QString& name, int cycles = 0, double wearHours = 0.0);
+  // Runs `task` as a job named `name` (queued when every thread is busy). Its end goes to
+  // `ended`, not to jobFinished (no stored simulation of the queue's own to show).
+  int enqueueTask(const QString& name, JobTask task, JobEnded ended = {});
   void cancel(int row);
   void cancelAll();
   // Drops finished jobs from the list.
@@ -80,6 +100,7 @@ class RunQueue : public QObject {
   int count() const { return static_cast<int>(jobs_.size()); }
   const RunJob& job(int row) const { return jobs_.at(static_cast<size_t>(row)); }
   int rowOf(qint64 simulationId) const;
+  int rowOfHandle(int handle) const;  // -1 once cleared
   bool busy() const;
   int maxThreads() const { return pool_.maxThreadCount(); }
 
@@ -98,13 +119,15 @@ class RunQueue : public QObject {
   void jobFinished(int row, qint64 simulationId, jw::ui::RunState state);
 
  private:
-  void onWatcherFinished(int row);
+  void onWatcherFinished(int handle);
   void startRun(int row);
+  int addJob(RunJob j);  // gives it a handle; returns its row
   QThreadPool storePool_;
 
   QString path_;
   QThreadPool pool_;
   std::vector<RunJob> jobs_;
+  int nextHandle_ = 0;
 };
 
 }  // namespace jw::ui

@@ -263,7 +263,36 @@ void StudyForm::setStudy(qint64 id, const QString& name, const QByteArray& text)
   status_->setText(tr("Edits are checked by the study reader; store the edited copy as a new study to run it."));
   store_->setEnabled(true);
   clearErrors();
+  setEnabled(true);
+  for (Field& f : fields_) fieldWidget(f)->setEnabled(true);  // showValues disables what does not apply
   showValues();
+  emit studyChanged();
+}
+
+void StudyForm::clear() {
+  studyId_ = 0;
+  name_.clear();
+  json_ = json::object();
+  undo_->clear();  // its commands edit a study that is no longer shown
+  title_->setText(tr("Select a study in the project tree."));
+  status_->clear();
+  store_->setEnabled(false);
+  clearErrors();
+  for (Field& f : fields_) {
+    if (f.edit) {
+      f.edit->clear();
+      f.edit->setModified(false);
+    }
+    if (f.combo) f.combo->setCurrentIndex(-1);
+    fieldWidget(f)->setEnabled(false);
+  }
+  if (closure_) closure_->clear();
+  setEnabled(false);
+  emit studyChanged();  // studyId() 0: views of the study's geometry let it go
+}
+
+QWidget* StudyForm::fieldWidget(Field& f) {
+  return f.edit ? static_cast<QWidget*>(f.edit) : static_cast<QWidget*>(f.combo);
 }
 
 QByteArray StudyForm::studyJson() const { return QByteArray::fromStdString(json_.dump(2)); }
@@ -534,6 +563,7 @@ void StudyForm::setValue(const QString& pointer, const json& value) {
   else json_[json::json_pointer(pointer.toStdString())] = value;
   clearErrors();
   showValues();
+  emit studyChanged();
 }
 
 void StudyForm::clearErrors() {

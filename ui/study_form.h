@@ -31,6 +31,9 @@ class StudyForm : public QWidget {
   explicit StudyForm(QWidget* parent = nullptr);
 
   void setStudy(qint64 studyId, const QString& name, const QByteArray& json);
+  // No study (none selected, or the project closed): every field blank and disabled, no
+  // closure line or message of the last study, nothing to undo or store. studyId() is 0.
+  void clear();
   qint64 studyId() const { return studyId_; }
   QByteArray studyJson() const;  // the edited copy
   QUndoStack* undoStack() const { return undo_; }
@@ -49,6 +52,9 @@ class StudyForm : public QWidget {
 
  signals:
   void storeRequested(const QString& name, const QByteArray& json);
+  // The edited copy changed: a study shown or cleared, an accepted edit, undo or redo (e.g. the 3D
+  // mechanism view redraws the geometry being edited).
+  void studyChanged();
 
  private:
   struct Field {
@@ -79,6 +85,7 @@ class StudyForm : public QWidget {
   void refuseAt(Field& f, const QString& why);
   void setValue(const QString& pointer, const nlohmann::json& value);  // no validation (undo/redo)
   void clearErrors();
+  static QWidget* fieldWidget(Field& f);  // its line edit or combo box
 
   qint64 studyId_ = 0;
   QString name_;

@@ -1,12 +1,11 @@
 #include "ui/sweep_launcher.h"
 
-#include <QFutureWatcher>
 #include <QMenu>
 #include <QMessageBox>
 #include <QModelIndex>
+#include <QPointer>
 #include <QTabWidget>
 #include <QTreeView>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <mutex>
 
@@ -19,6 +18,7 @@
 #include "ui/main_window.h"
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
+#include "ui/run_queue.h"
 #include "ui/sweep_setup_dialog.h"
 #include "ui/sweep_view.h"
 
@@ -45,45 +45,47 @@ std::mutex& storeMutex() {
   return m;
 }
 
-struct RunDone {
-  bool ok = false, cancelled = false;
-  QString error;
-};
-
-RunDone runOne(const QString& path, qint64 sweepId, const sweep::SweepTask& task, const QString& name,
-               std::shared_ptr<std::atomic<bool>> cancel) {
-  RunDone d;
-  try {
-    auto project = db::Project::open(path);
-    {
-      std::lock_guard lock(storeMutex());
-      db::markRunIssued(*project, sweepId, task.run_index, QStringLiteral("workbench"));
-    }
-    const sweep::SweepOutcome o = sweep::executeSweepTask(task, [cancel] { return !cancel->load(); });
+// One sweep run as a run queue task (on a queue worker): the run is marked running when it
+// starts; a cancel seen before it is stored hands it back as pending and stores nothing else.
+TaskEnd runSweepTask(const QString& path, qint64 sweepId, const sweep::SweepTask& task, const QString& name,
+                     JobShared& shared) {
+  auto project = db::Project::open(path);
+  {
     std::lock_guard lock(storeMutex());
-    if (o.cancelled) {
-      db::markRunPending(*project, sweepId, task.run_index, true);  // resumable
-      d.cancelled = true;
-      return d;
-    }
-    db::saveSweepOutcome(*project, sweepId, task, o, name);
-    d.ok = o.ok;
-    d.error = QString::fromStdString(o.error);
-  } catch (const std::exception& e) {
-    d.error = QString::fromStdString(e.what());
+    db::markRunIssued(*project, sweepId, task.run_index, QStringLiteral("workbench"));
   }
-  return d;
+  try {
+    const sweep::SweepOutcome o = sweep::executeSweepTask(
+        task, [&shared] { return !shared.cancel.load(std::memory_order_relaxed); },
+        [&shared](double f) { shared.permille = static_cast<int>(f * 1000.0); });
+    std::lock_guard lock(storeMutex());
+    // Also a cancel that came after the run was computed: Cancel All means nothing more is written.
+    if (o.cancelled || shared.cancel) {
+      db::markRunPending(*project, sweepId, task.run_index, true);  // resumable
+      return {RunState::Cancelled, QObject::tr("cancelled, left to do")};
+    }
+    shared.simulationId = db::saveSweepOutcome(*project, sweepId, task, o, name);
+    return {o.ok ? RunState::Done : RunState::Failed, QString::fromStdString(o.error)};
+  } catch (...) {
+    // Not left "running": a store that failed part-way leaves at most an unlinked
+    // simulation, which Resume's db::recoverInterruptedRuns deletes.
+    try {
+      std::lock_guard lock(storeMutex());
+      db::markRunPending(*project, sweepId, task.run_index);
+    } catch (...) {
+    }
+    throw;
+  }
 }
 
 }  // namespace
 
-SweepLauncher::SweepLauncher(MainWindow* window) : QObject(window), w_(window) {
-  pool_.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
-}
+SweepLauncher::SweepLauncher(MainWindow* window) : QObject(window), w_(window) {}
 
-SweepLauncher::~SweepLauncher() {
-  for (auto& [id, flag] : cancel_) flag->store(true);
-  pool_.waitForDone();  // a cancelled run stops within a solver step and hands itself back
+bool SweepLauncher::inFlight(qint64 sweepId) const {
+  for (const auto& [key, handle] : inflight_)
+    if (key.first == sweepId) return true;
+  return false;
 }
 
 void SweepLauncher::addMenuEntries(QMenu* sim) {
@@ -155,10 +157,8 @@ int SweepLauncher::resume(qint64 sweepId) {
   if (!w_->session()) return 0;
   try {
     auto& project = w_->session()->project();
-    bool busy = false;
-    for (const auto& [s, run] : inflight_) busy = busy || s == sweepId;
     // Runs a stopped session left "running" go back to pending, unless they run here now.
-    if (!busy) db::recoverInterruptedRuns(project, sweepId);
+    if (!inFlight(sweepId)) db::recoverInterruptedRuns(project, sweepId);
     const int n = queueRuns(sweepId, documentFromCanonical(json::parse(db::loadSweepDefinitionJson(project, sweepId))));
     w_->logPanel()->append(tr("Sweep %1 resumed: %2 runs queued").arg(sweepId).arg(n));
     w_->showSweep(sweepId);
@@ -171,7 +171,9 @@ int SweepLauncher::resume(qint64 sweepId) {
 }
 
 void SweepLauncher::cancel(qint64 sweepId) {
-  if (cancel_.count(sweepId)) cancel_[sweepId]->store(true);
+  RunQueue* queue = w_->runQueue();
+  for (const auto& [key, handle] : inflight_)
+    if (key.first == sweepId) queue->cancel(queue->rowOfHandle(handle));
 }
 
 int SweepLauncher::queueRuns(qint64 sweepId, const json& docJson) {
@@ -179,8 +181,8 @@ int SweepLauncher::queueRuns(qint64 sweepId, const json& docJson) {
   const auto runs = sweep::expandDesign(def);
   auto& project = w_->session()->project();
   const QString path = w_->session()->path();
-  auto& flag = cancel_[sweepId];
-  if (!flag || flag->load()) flag = std::make_shared<std::atomic<bool>>(false);
+  RunQueue* queue = w_->runQueue();
+  const QPointer<SweepLauncher> self(this);
   int queued = 0;
   for (int index : db::runsToDo(project, sweepId)) {
     if (index < 0 || index >= static_cast<int>(runs.size()) || inflight_.count({sweepId, index})) continue;
@@ -189,30 +191,38 @@ int SweepLauncher::queueRuns(qint64 sweepId, const json& docJson) {
     task.study = sweep::runStudyJson(def, runs[static_cast<size_t>(index)]);
     task.outputs = def.outputs;
     task.run = def.run;
-    const QString name = QStringLiteral("%1 #%2").arg(QString::fromStdString(def.name)).arg(index);
-    inflight_.insert({sweepId, index});
-    auto* watcher = new QFutureWatcher<RunDone>(this);
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, sweepId, index, path, name] {
-      watcher->deleteLater();
-      const RunDone d = watcher->result();
-      inflight_.erase({sweepId, index});
-      if (!w_->session() || w_->session()->path() != path) return;  // another project is open now
-      if (!d.cancelled)
-        w_->logPanel()->append(d.ok ? tr("Sweep run %1 done").arg(name) : tr("Sweep run %1 failed: %2").arg(name, d.error),
-                               d.ok ? LogPanel::Level::Info : LogPanel::Level::Error);
-      // The Sweeps tab follows the sweep it shows (without taking the tab from another view).
-      if (w_->centralTabs()->currentWidget() == w_->sweepView() && w_->sweepView()->table().sweep_id == sweepId)
-        w_->showSweep(sweepId);
-      w_->refreshTreeLater();
-      emit runStored(sweepId, index, d.ok);
-      bool left = false;
-      for (const auto& [s, run] : inflight_) left = left || s == sweepId;
-      if (!left) emit sweepFinished(sweepId);
-    });
-    watcher->setFuture(QtConcurrent::run(&pool_, runOne, path, sweepId, task, name, flag));
+    const QString simulationName = QStringLiteral("%1 #%2").arg(QString::fromStdString(def.name)).arg(index);
+    const QString jobName = tr("sweep %1 run %2/%3").arg(QString::fromStdString(def.name)).arg(index + 1).arg(runs.size());
+    const int row = queue->enqueueTask(
+        jobName,
+        [sweepId, task, simulationName](const QString& projectPath, JobShared& shared) {
+          return runSweepTask(projectPath, sweepId, task, simulationName, shared);
+        },
+        [self, sweepId, index, path, jobName](RunState state, const QString& message) {
+          if (self) self->runEnded(sweepId, index, path, jobName, state, message);
+        });
+    inflight_[{sweepId, index}] = queue->job(row).handle;
     ++queued;
   }
   return queued;
+}
+
+void SweepLauncher::runEnded(qint64 sweepId, int index, const QString& path, const QString& jobName, RunState state,
+                             const QString& message) {
+  inflight_.erase({sweepId, index});
+  if (!w_->session() || w_->session()->path() != path) return;  // another project is open now
+  if (state == RunState::Done)
+    w_->logPanel()->append(tr("Sweep run %1 done").arg(jobName));
+  else if (state == RunState::Cancelled)
+    w_->logPanel()->append(tr("Sweep run %1 cancelled: not stored, Resume sweep runs it").arg(jobName));
+  else
+    w_->logPanel()->append(tr("Sweep run %1 failed: %2").arg(jobName, message), LogPanel::Level::Error);
+  // The Sweeps tab follows the sweep it shows (without taking the tab from another view).
+  if (w_->centralTabs()->currentWidget() == w_->sweepView() && w_->sweepView()->table().sweep_id == sweepId)
+    w_->showSweep(sweepId);
+  w_->refreshTreeLater();
+  emit runStored(sweepId, index, state == RunState::Done);
+  if (!inFlight(sweepId)) emit sweepFinished(sweepId);
 }
 
 }  // namespace jw::ui

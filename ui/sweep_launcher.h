@@ -2,18 +2,16 @@
 // Runs sweeps from the workbench: Simulation > New Sweep… and the tree's
 // "New sweep…" (study) / "Resume sweep" (sweep) entries. A sweep is stored as
 // the CLI stores it (db::openSweep: the sweep and its runs "pending"); each run
-// is a sweep::SweepTask executed on a worker thread with its own project
-// connection by sweep::executeSweepTask and stored by db::saveSweepOutcome, so
-// its outputs are exactly the CLI's. Not on ui::RunQueue: the queue runs stored
-// simulations only (db::executeSimulation), which computes no sweep outputs and
-// cannot link the run to its sweep_runs row (see the report of issue 18.6).
+// is a sweep::SweepTask, a task job of the window's ui::RunQueue ("sweep <name>
+// run k/N", with the queue's progress, Cancel and Cancel All), executed on a
+// queue worker with its own project connection by sweep::executeSweepTask and
+// stored by db::saveSweepOutcome, so its outputs are exactly the CLI's. A run
+// cancelled before it is stored goes back to pending, so Resume does it again.
 #include <QObject>
-#include <QThreadPool>
+#include <QString>
 
-#include <atomic>
 #include <map>
-#include <memory>
-#include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -23,12 +21,12 @@ class QModelIndex;
 namespace jw::ui {
 
 class MainWindow;
+enum class RunState;  // ui/run_queue.h
 
 class SweepLauncher : public QObject {
   Q_OBJECT
  public:
   explicit SweepLauncher(MainWindow* window);
-  ~SweepLauncher() override;  // cancels the runs and waits for the workers
 
   // "New S&weep…" on the Simulation menu.
   void addMenuEntries(QMenu* simulationMenu);
@@ -41,7 +39,7 @@ class SweepLauncher : public QObject {
   qint64 start(const nlohmann::json& sweepDocument);
   // Queues the runs of stored sweep `sweepId` that are not done (none twice). Returns how many.
   int resume(qint64 sweepId);
-  void cancel(qint64 sweepId);
+  void cancel(qint64 sweepId);  // its runs on the run queue
   int runsInFlight() const { return static_cast<int>(inflight_.size()); }
 
  signals:
@@ -50,11 +48,12 @@ class SweepLauncher : public QObject {
 
  private:
   int queueRuns(qint64 sweepId, const nlohmann::json& definitionDoc);
+  // A run's job ended (GUI thread); path: the project it ran for.
+  void runEnded(qint64 sweepId, int runIndex, const QString& path, const QString& jobName, RunState state, const QString& message);
+  bool inFlight(qint64 sweepId) const;
 
   MainWindow* w_;
-  QThreadPool pool_;
-  std::set<std::pair<qint64, int>> inflight_;                   // (sweep, run) on a worker
-  std::map<qint64, std::shared_ptr<std::atomic<bool>>> cancel_;  // per sweep
+  std::map<std::pair<qint64, int>, int> inflight_;  // (sweep, run) -> its run queue job's handle
 };
 
 }  // namespace jw::ui

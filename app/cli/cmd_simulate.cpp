@@ -1,5 +1,7 @@
 // jointwear-cli simulate: runs a study's driven mechanism and writes the samples as CSV.
+#include <charconv>
 #include <cstdio>
+#include <string>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -21,16 +23,34 @@ void writeRunCsv(const sim::RunResult& r, const std::string& path) {
     if (sensor) out << ",sensor_a_mps2";
     if (guide) out << ",guide_friction_N";
     out << '\n';
-    out << std::setprecision(12);
+    // Formatted with std::to_chars (%.12g, what setprecision(12) writes) into one
+    // buffer: iostream formatting cost more per sample than the engine's sampling.
+    std::string buf;
+    buf.reserve(256 * r.time_s.size());
+    char num[32];
+    auto put = [&](double v, char sep) {
+      const auto res = std::to_chars(num, num + sizeof num, v, std::chars_format::general, 12);
+      buf.append(num, res.ptr);
+      buf.push_back(sep);
+    };
     for (size_t i = 0; i < r.time_s.size(); ++i) {
-      out << r.time_s[i] << ',' << r.crank_angle_deg[i] << ',' << r.slider_x_m[i] << ',' << r.slider_v_mps[i] << ','
-          << r.slider_a_mps2[i] << ',' << r.contact_force_N[i] << ',' << r.penetration_m[i] << ','
-          << r.contact_state[i] << ',' << r.friction_force_N[i] << ',' << r.e_x_m[i] << ',' << r.e_y_m[i] << ','
-          << r.e_z_m[i];
-      if (sensor) out << ',' << r.sensor_a_mps2[i];
-      if (guide) out << ',' << r.guide_friction_N[i];
-      out << '\n';
+      put(r.time_s[i], ',');
+      put(r.crank_angle_deg[i], ',');
+      put(r.slider_x_m[i], ',');
+      put(r.slider_v_mps[i], ',');
+      put(r.slider_a_mps2[i], ',');
+      put(r.contact_force_N[i], ',');
+      put(r.penetration_m[i], ',');
+      buf += std::to_string(r.contact_state[i]);
+      buf.push_back(',');
+      put(r.friction_force_N[i], ',');
+      put(r.e_x_m[i], ',');
+      put(r.e_y_m[i], ',');
+      put(r.e_z_m[i], sensor || guide ? ',' : '\n');
+      if (sensor) put(r.sensor_a_mps2[i], guide ? ',' : '\n');
+      if (guide) put(r.guide_friction_N[i], '\n');
     }
+    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
     out.flush();
     if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
   }

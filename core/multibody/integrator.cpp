@@ -220,7 +220,7 @@ bool Integrator::integrate(State& y, double& t, double tEnd, const std::vector<d
       t = tNew;
     }
 
-    const double drift = sys_.positionErrors(y).lpNorm<Eigen::Infinity>();
+    const double drift = sys_.positionDrift(y);
     stats_.max_position_drift = std::max(stats_.max_position_drift, drift);
     if (drift > set_.projection_tolerance) {
       stats_.max_velocity_drift = std::max(stats_.max_velocity_drift, sys_.velocityErrors(y).lpNorm<Eigen::Infinity>());

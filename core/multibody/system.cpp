@@ -819,12 +819,12 @@ double System::sensorSignal_mps2(const State& y, const State& dydt, double t) co
 
 double System::sensorInput_mps2(const State& y, const State& dydt, double t) const {
   if (!model_.sensor) return 0.0;
-  std::vector<BodyKinematics> k(nb_);
-  fillKinematics(y, k);
-  Eigen::VectorXd ud(6 * nb_);
+  // The work space, not new vectors: called at every output sample.
+  fillKinematics(y, kin_);
+  sensorUdot_.resize(6 * nb_);
   for (int b = 0; b < nb_; ++b)
-    for (int j = 0; j < 6; ++j) ud(6 * b + j) = dydt[uOffset(b) + j];
-  return sensorRaw_mps2(k, ud, t);
+    for (int j = 0; j < 6; ++j) sensorUdot_(6 * b + j) = dydt[uOffset(b) + j];
+  return sensorRaw_mps2(kin_, sensorUdot_, t);
 }
 
 Vec3 BaseMotion::acceleration_W(double t) const {
@@ -842,6 +842,13 @@ Eigen::VectorXd System::positionErrors(const State& y) const {
   Eigen::VectorXd phi(m_);
   assemble(y, 0.0, kin_, nullptr, nullptr, nullptr, &phi);  // no Jacobian: called after every step
   return phi;
+}
+
+double System::positionDrift(const State& y) const {
+  fillKinematics(y, kin_);
+  phi_.resize(m_);  // sized once
+  assemble(y, 0.0, kin_, nullptr, nullptr, nullptr, &phi_);
+  return phi_.lpNorm<Eigen::Infinity>();
 }
 
 Eigen::VectorXd System::velocityErrors(const State& y) const {

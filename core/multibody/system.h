@@ -80,6 +80,8 @@ class System {
 
   // Position constraint errors (m or rad) and velocity constraint errors.
   Eigen::VectorXd positionErrors(const State& y) const;
+  // The largest position constraint error, without allocating (checked after every step).
+  double positionDrift(const State& y) const;
   Eigen::VectorXd velocityErrors(const State& y) const;
   // Mass-weighted projection of positions (Newton) then velocities onto the
   // constraint manifold; quaternions renormalised. Returns iterations used.
@@ -192,6 +194,8 @@ class System {
   mutable Eigen::VectorXd gammaF_, lambdaF_;  // over the free rows (compact)
   mutable std::vector<double> ybuf_;  // rows of C M^-1, per body, 6 values each
   mutable Eigen::VectorXd Qf_;
+  mutable Eigen::VectorXd phi_;         // position errors, for positionDrift
+  mutable Eigen::VectorXd sensorUdot_;  // for sensorInput_mps2
   mutable std::vector<double> sbuf_;  // C M^-1 C^T, row-major, factorised in place (SPD: joints not redundant)
 };
 

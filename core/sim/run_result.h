@@ -23,6 +23,16 @@ struct ContactInterval {
   double impact_velocity_mps = 0.0;   // d(delta)/dt at the re-contact
 };
 
+// A stored steady state of a driven run, for warm starts (RunOptions::warm_start):
+// the integrator state where the recorded cycles began, with what the state
+// vector does not hold (the time, each clearance joint's impact velocity).
+struct SteadyState {
+  std::vector<double> y;                    // mb::System's state layout for the run's model
+  double time_s = 0.0;
+  double crank_angle_rad = 0.0;             // the driver phase in y (unwrapped)
+  std::vector<double> impact_velocity_mps;  // per clearance joint
+};
+
 struct RunResult {
   // One entry per output sample.
   std::vector<double> time_s, crank_angle_deg, slider_x_m, slider_v_mps, slider_a_mps2;
@@ -42,6 +52,12 @@ struct RunResult {
   double max_position_drift = 0.0;
   bool cancelled = false;
   std::string log;
+  // Warm starts: the state at the start of the recorded cycles (driven runs), to
+  // start a nearby run from; whether this run started warm (false also after a
+  // fallback to a cold start) and why it fell back.
+  SteadyState steady_state;
+  bool warm_started = false;
+  std::string warm_start_note;
 };
 
 }  // namespace jw::sim

@@ -77,7 +77,8 @@ std::vector<double> idealSliderAcceleration_mps2(const study::Study& st, const s
   return ideal;
 }
 
-SweepOutcome executeSweepTask(const SweepTask& t, const std::function<bool()>& keepGoing) {
+SweepOutcome executeSweepTask(const SweepTask& t, const std::function<bool()>& keepGoing,
+                              const std::function<void(double)>& progress) {
   SweepOutcome o;
   o.run_index = t.run_index;
   const auto t0 = std::chrono::steady_clock::now();
@@ -89,7 +90,13 @@ SweepOutcome executeSweepTask(const SweepTask& t, const std::function<bool()>& k
     opt.settling_cycles = t.run.settling_cycles;
     if (t.run.sample_rate_hz) opt.sample_rate_hz = t.run.sample_rate_hz;
     bool stopped = false;
-    opt.progress = [&](double) {
+    // A wear prediction takes longer than the short run before it: the run is the first 30 %.
+    const double runShare = t.outputs.wear ? 0.3 : 1.0;
+    auto report = [&](double f) {
+      if (progress) progress(std::clamp(f, 0.0, 1.0));
+    };
+    opt.progress = [&](double f) {
+      report(f * runShare);
       if (keepGoing && !keepGoing()) stopped = true;
       return !stopped;
     };
@@ -109,7 +116,10 @@ SweepOutcome executeSweepTask(const SweepTask& t, const std::function<bool()>& k
       wo.jump_tolerance = w.jump_tolerance;
       wo.mesh_nodes = w.mesh_nodes;
       if (w.sample_rate_hz) wo.sample_rate_hz = *w.sample_rate_hz;
-      wo.progress = [&](double, const std::string&) { return !(keepGoing && !keepGoing()); };
+      wo.progress = [&](double f, const std::string&) {
+        report(runShare + f * (1.0 - runShare));
+        return !(keepGoing && !keepGoing());
+      };
       const wear::WearResult wr = wear::predictWear(st, wo);
       if (wr.cancelled) {
         o.cancelled = true;

@@ -35,8 +35,11 @@ struct SweepOutcome {
 };
 
 // Runs the task; never throws (a failure is an outcome with ok = false).
-// keepGoing is polled during the run; returning false cancels it.
-SweepOutcome executeSweepTask(const SweepTask& task, const std::function<bool()>& keepGoing = {});
+// keepGoing is polled during the run; returning false cancels it. progress, if
+// set, gets the fraction of the whole task done (the simulation, then the wear
+// prediction), from the thread that runs it.
+SweepOutcome executeSweepTask(const SweepTask& task, const std::function<bool()>& keepGoing = {},
+                              const std::function<void(double fraction)>& progress = {});
 
 // The ideal-joint slider acceleration of a run (the closed form with the run's
 // resolved study's geometry, core/study/rssp_geometry.h, at its driver's

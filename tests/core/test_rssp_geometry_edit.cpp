@@ -18,6 +18,7 @@
 #include "core/study/rssp_geometry.h"
 #include "core/study/rssp_geometry_edit.h"
 #include "core/study/study.h"
+#include "tests/core/other_rig.h"
 
 using namespace jw;
 using nlohmann::json;
@@ -35,18 +36,7 @@ json reference() { return load(std::string(JW_SOURCE_DIR) + "/resources/studies/
 json rigB() { return load(std::string(JW_TEST_DATA_DIR) + "/rig-b-scheme2-steady-cycle/study.json"); }
 
 // The other rig of the brief (rig B's drawing): crank 0.07 m, rod 0.28 m, pivot (0, 0.09, 0.11) m.
-rssp::RsspGeometry rigBGeometry() {
-  rssp::RsspGeometry g;
-  g.crank_pivot_x_m = 0.0;
-  g.crank_pivot_y_m = 0.09;
-  g.crank_pivot_z_m = 0.11;
-  g.crank_length_m = 0.07;
-  g.rod_length_m = 0.28;
-  g.guide_offset_y_m = 0.0;
-  g.guide_offset_z_m = 0.0;
-  g.crank_angle_offset_rad = 0.0;
-  return g;
-}
+rssp::RsspGeometry rigBGeometry() { return testing::otherRigGeometry(); }
 
 // The first difference between two JSON values beyond tol (absolute, numbers); "" if none.
 std::string firstDifference(const json& a, const json& b, double tol, const std::string& at = "") {

@@ -17,6 +17,7 @@
 #include "core/signal/accel_statistics.h"
 #include "core/sim/driven_run.h"
 #include "core/sim/result_channels.h"
+#include "core/study/paper_rig.h"
 #include "core/study/rssp_geometry.h"
 #include "core/study/study.h"
 #include "core/sweep/sweep_run.h"
@@ -103,6 +104,25 @@ class TestRsspGeometryFromStudy : public QObject {
     // Not the reference rig's numbers.
     const rssp::RsspGeometry reference;
     QVERIFY(std::abs(g.crank_length_m - reference.crank_length_m) > 1e-3);
+  }
+
+  // The paper's figures go beside the reference rig at its speed only: rig B is not it,
+  // nor the reference study once its speed or a link length changes (its name unchanged).
+  void paperRigIsDecidedByGeometryAndSpeed() {
+    std::ifstream in(JW_SOURCE_DIR "/resources/studies/rssp-reference.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const json reference = study::parseStudyJson(text, "rssp-reference.json");
+    QVERIFY(study::isPaperRig(reference));
+    QVERIFY(!study::isPaperRig(rigBDocument()));
+    json slower = reference;
+    slower["driver"]["speed_rpm"] = 50.0;
+    QVERIFY(!study::isPaperRig(slower));
+    rssp::RsspGeometry longer = study::readRsspGeometry(reference);
+    longer.crank_length_m += 0.005;
+    const json edited = study::applyRsspAssembly(reference, longer);
+    QCOMPARE(QString::fromStdString(edited.value("name", std::string())), QString::fromStdString(reference.value("name", std::string())));
+    QVERIFY(!study::isPaperRig(edited));
+    QVERIFY(!study::isPaperRig(json::object()));
   }
 
   void notAnRsspNamesTheStudy() {

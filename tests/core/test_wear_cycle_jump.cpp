@@ -5,6 +5,8 @@
 // updates the shell after every simulated cycle, carrying the state on; the
 // cycle jump simulates a few tens of cycles. The maximum depth must agree within
 // 2 %, the worn volume too. (The slow part of this file is the reference.)
+// Under the sanitizers it is 200 cycles at 2.5 times the coefficient: the same
+// worn depth, so the same feedback, in 2/5 of the time.
 #include <QtTest>
 
 #include <chrono>
@@ -15,6 +17,14 @@
 
 using namespace jw;
 
+namespace {
+#ifdef JW_SANITIZED
+constexpr long kCycles = 200;
+#else
+constexpr long kCycles = 500;
+#endif
+}  // namespace
+
 class TestWearCycleJump : public QObject {
   Q_OBJECT
  private slots:
@@ -24,10 +34,10 @@ class TestWearCycleJump : public QObject {
     // 1e-6 halves the reference's time and is the same for both.
     st.run.integrator.relative_tolerance = 1e-5;
     wear::WearOptions o;
-    o.cycles = 500;
+    o.cycles = kCycles;
     o.mesh_nodes = 98304;
     o.sample_rate_hz = 2000.0;
-    o.wear_coefficient_m2_per_N = 5e-13;  // explicit: independent of the study's calibrated default
+    o.wear_coefficient_m2_per_N = 5e-13 * 500.0 / kCycles;  // explicit: independent of the study's calibrated default
     auto t0 = std::chrono::steady_clock::now();
     const wear::WearResult jump = wear::predictWear(st, o);
     const double wallJump = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -41,9 +51,9 @@ class TestWearCycleJump : public QObject {
           ref.max_depth_m, ref.worn_volume_m3);
     qInfo("max depth differs by %.3f %%, volume by %.3f %%", 100 * (jump.max_depth_m / ref.max_depth_m - 1),
           100 * (jump.worn_volume_m3 / ref.worn_volume_m3 - 1));
-    QCOMPARE(ref.cycles, 500L);
-    QCOMPARE(jump.cycles, 500L);
-    QCOMPARE(ref.simulated_cycles, 500);
+    QCOMPARE(ref.cycles, kCycles);
+    QCOMPARE(jump.cycles, kCycles);
+    QCOMPARE(static_cast<long>(ref.simulated_cycles), kCycles);
     QVERIFY(jump.simulated_cycles < 60);
     QVERIFY(ref.max_depth_m > 1e-6);  // significant: micrometres
     QVERIFY(std::abs(jump.max_depth_m - ref.max_depth_m) < 0.02 * ref.max_depth_m);

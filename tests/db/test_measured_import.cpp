@@ -92,6 +92,42 @@ class TestMeasuredImport : public QObject {
     QCOMPARE(count(*p, "trials"), 0);
     QCOMPARE(count(*p, "trial_channels"), 0);
   }
+  void cancelAfterTheLastFileIsParsedStoresNothing() {
+    QTemporaryDir dir;
+    const QStringList files{writeSteadyCsv(dir, "a.csv", "2", 0.0), writeSteadyCsv(dir, "b.csv", "3", 0.0)};
+    // How often an import of these files reports progress, in a project of its own.
+    int calls = 0;
+    {
+      auto dry = Project::open(dir.filePath("dry.jwdb"));
+      ImportOptions o;
+      o.read.progress = [&](double) {
+        ++calls;
+        return true;
+      };
+      importMeasuredFiles(*dry, files, o);
+    }
+    QVERIFY(calls > 0);
+
+    auto p = Project::open(dir.filePath("p.jwdb"));
+    importMeasuredFiles(*p, {writeSteadyCsv(dir, "before.csv", "1", 0.0)});  // something to keep
+    const char* tables[] = {"experiments", "trials", "trial_channels", "wear_measurements"};
+    std::vector<int> before;
+    for (const char* t : tables) before.push_back(count(*p, t));
+    QVERIFY(before[0] == 1 && before[2] > 0);
+
+    // The cancel turns true at the last progress report, after every file is parsed.
+    bool cancel = false;
+    int seen = 0;
+    ImportOptions o;
+    o.read.progress = [&](double) {
+      if (++seen == calls) cancel = true;
+      return true;
+    };
+    o.cancelled = [&] { return cancel; };
+    QVERIFY_THROWS_EXCEPTION(jw::io::Cancelled, importMeasuredFiles(*p, files, o));
+    QCOMPARE(seen, calls);
+    for (std::size_t i = 0; i < std::size(tables); ++i) QCOMPARE(count(*p, tables[i]), before[i]);
+  }
   void statisticsOfAnExperimentKnownByConstruction() {
     QTemporaryDir dir;
     auto p = Project::open(dir.filePath("p.jwdb"));

@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTreeView>
@@ -19,6 +20,7 @@
 #include "db/project_items.h"
 #include "db/study_store.h"
 #include "ui/gl_format.h"
+#include "ui/item_actions.h"
 #include "ui/main_window.h"
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
@@ -33,8 +35,11 @@ class TestStudyForm : public QObject {
   void storeAsNewStudy();
   void duplicateSchemeThenAddTheCoatingGivesScheme3();
   void rigGeometryBuildsTheOtherRig();
+  void emptiedWhenItsStudyIsDeletedOrTheProjectCloses();
 
  private:
+  // Blank and disabled everywhere, nothing of the last study left.
+  void verifyEmpty();
   QTemporaryDir dir_;
   std::unique_ptr<jw::ui::MainWindow> w_;
   jw::ui::StudyForm* form() { return w_->studyForm(); }
@@ -273,6 +278,45 @@ void TestStudyForm::rigGeometryBuildsTheOtherRig() {
   QCOMPARE(form()->studyJson(), before);
   QCOMPARE(form()->lineEdit("geometry/crank_length_m")->text(), QStringLiteral("80"));
   QCOMPARE(form()->lineEdit("geometry/initial_angle_deg")->text(), QStringLiteral("0"));
+}
+
+void TestStudyForm::verifyEmpty() {
+  QCOMPARE(form()->studyId(), qint64(0));
+  QVERIFY(!form()->isEnabled());
+  for (const char* p : {"geometry/crank_length_m", "geometry/rod_length_m", "/joints/C/radial_clearance_m", "/driver/speed_rpm"}) {
+    QVERIFY2(form()->lineEdit(p)->text().isEmpty(), p);
+    QVERIFY2(!form()->lineEdit(p)->isEnabled(), p);
+  }
+  QVERIFY(form()->closureText().isEmpty());
+  QCOMPARE(form()->undoStack()->count(), 0);
+  QVERIFY(!form()->editField("/driver/speed_rpm", "50"));  // nothing to edit
+  QVERIFY(!form()->findChild<QPushButton*>("storeStudy")->isEnabled());
+}
+
+// The selected study deleted, then (with another study shown) the project closed: the
+// form is emptied each time, and a study selected afterwards fills it again.
+void TestStudyForm::emptiedWhenItsStudyIsDeletedOrTheProjectCloses() {
+  const qint64 shown = form()->studyId();
+  QVERIFY(shown > 0);
+  QVERIFY(form()->editField("/driver/speed_rpm", "55"));  // an edit of the study about to go
+  QVERIFY(!form()->closureText().isEmpty());
+  QString why;
+  QVERIFY2(w_->itemActions()->remove(jw::db::ItemKind::Study, shown, true, &why), qPrintable(why));
+  verifyEmpty();
+
+  // A study of another project fills it (enabled) again.
+  QVERIFY(w_->openProject(dir_.filePath("other.jwdb"), true));
+  QVERIFY(w_->waitForComparison());
+  QAbstractItemModel* m = w_->projectTree()->model();
+  w_->projectTree()->setCurrentIndex(m->index(0, 0, m->index(0, 0)));
+  QVERIFY(form()->studyId() > 0);
+  QVERIFY(form()->isEnabled() && form()->lineEdit("/driver/speed_rpm")->isEnabled());
+  QCOMPARE(form()->lineEdit("geometry/crank_length_m")->text(), QStringLiteral("80"));
+  QVERIFY(form()->closureText().contains("mm at the initial crank angle"));
+
+  // Opening another project closes this one: its study goes from the form.
+  QVERIFY(w_->openProject(dir_.filePath("third.jwdb"), true));
+  verifyEmpty();
 }
 
 int main(int argc, char** argv) {
