@@ -45,45 +45,14 @@
 #include "ui/project_session.h"
 #include "ui/project_tree_model.h"
 #include "ui/study_form.h"
+#include "tests/ui/modal_watch.h"
 
 using jw::db::ItemKind;
 using jw::ui::ProjectTreeModel;
 
 namespace {
 
-// Dialogs run their own event loop (exec): a timer polls for the one expected and
-// acts on it. Gives up after 15 s, or when `cancelled` (no dialog was expected).
-struct Watch {
-  bool seen = false;
-  bool cancelled = false;
-};
-
-template <class T>
-std::shared_ptr<Watch> onNext(std::function<void(T*)> act) {
-  auto w = std::make_shared<Watch>();
-  auto* timer = new QTimer;
-  auto tries = std::make_shared<int>(0);
-  QObject::connect(timer, &QTimer::timeout, [timer, w, tries, act] {
-    T* d = nullptr;
-    if constexpr (std::is_base_of_v<QMenu, T>)
-      d = qobject_cast<T*>(QApplication::activePopupWidget());
-    else
-      d = qobject_cast<T*>(QApplication::activeModalWidget());
-    if (d && d->isVisible() && !w->cancelled) {
-      w->seen = true;
-      timer->stop();
-      timer->deleteLater();
-      act(d);
-      return;
-    }
-    if (w->cancelled || ++*tries > 750) {
-      timer->stop();
-      timer->deleteLater();
-    }
-  });
-  timer->start(20);
-  return w;
-}
+using jw::testing::onNext;
 
 QModelIndex treeItem(QAbstractItemModel* m, int kind, qint64 id) {
   for (int g = 0; g < m->rowCount(); ++g)

@@ -55,6 +55,7 @@
 #include "ui/project_tree_model.h"
 #include "ui/run_queue.h"
 #include "ui/study_form.h"
+#include "tests/ui/modal_watch.h"
 #include "tests/core/other_rig.h"
 
 using jw::ui::ProjectTreeModel;
@@ -82,37 +83,7 @@ double closedFormAccel(const jw::rssp::RsspGeometry& g, double theta_rad, double
   return jw::rssp::sliderKinematics(g, theta_rad, omega).a_mps2;
 }
 
-// Modal dialogs and popup menus run their own event loop: a timer polls for the one
-// expected and acts on it (gives up after 15 s).
-struct Watch {
-  bool seen = false;
-};
-template <class T>
-std::shared_ptr<Watch> onNext(std::function<void(T*)> act) {
-  auto w = std::make_shared<Watch>();
-  auto* timer = new QTimer;
-  auto tries = std::make_shared<int>(0);
-  QObject::connect(timer, &QTimer::timeout, [timer, w, tries, act] {
-    T* d = nullptr;
-    if constexpr (std::is_base_of_v<QMenu, T>)
-      d = qobject_cast<T*>(QApplication::activePopupWidget());
-    else
-      d = qobject_cast<T*>(QApplication::activeModalWidget());
-    if (d && d->isVisible()) {
-      w->seen = true;
-      timer->stop();
-      timer->deleteLater();
-      act(d);
-      return;
-    }
-    if (++*tries > 750) {
-      timer->stop();
-      timer->deleteLater();
-    }
-  });
-  timer->start(20);
-  return w;
-}
+using jw::testing::onNext;
 
 // The stored channel `name` of a run.
 const jw::results::Channel* channel(const std::vector<jw::results::Channel>& cs, const char* name) {
